@@ -1,0 +1,14 @@
+# SPDX-License-Identifier: MIT
+find_package(CLI11 CONFIG QUIET)
+add_executable(chute_cli cli_main.cpp)
+set_target_properties(chute_cli PROPERTIES OUTPUT_NAME chute-cli)
+target_link_libraries(chute_cli PRIVATE gran::engine gran_warnings)
+if(CLI11_FOUND)
+  target_link_libraries(chute_cli PRIVATE CLI11::CLI11)
+endif()
+
+if(GRAN_BUILD_GUI)
+  qt_add_executable(chute_gui gui_main.cpp)
+  set_target_properties(chute_gui PROPERTIES OUTPUT_NAME chute-gui)
+  target_link_libraries(chute_gui PRIVATE gran_ui)
+endif()

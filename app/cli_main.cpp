@@ -1,0 +1,174 @@
+// SPDX-License-Identifier: MIT
+// chute-cli: headless batch runs of a preset or a scenario file (Qt-free).
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <optional>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "gran/io.hpp"
+#include "gran/presets.hpp"
+#include "gran/runner.hpp"
+#include "gran/scenario.hpp"
+#include "gran/simulation.hpp"
+
+namespace {
+
+std::string presetList() {
+  std::ostringstream os;
+  for (const auto& p : gran::presets()) os << "  " << p.name << ": " << p.title << "\n";
+  return os.str();
+}
+
+void progressBar(const gran::RunProgress& p, bool tty) {
+  const double frac = p.totalSteps > 0 ? static_cast<double>(p.step) / p.totalSteps : 1.0;
+  const double eta = p.stepsPerSecond > 0 ? (p.totalSteps - p.step) / p.stepsPerSecond : 0;
+  char line[256];
+  if (tty) {
+    const int width = 30, filled = static_cast<int>(frac * width);
+    std::string bar(filled, '#');
+    bar.resize(width, '-');
+    std::snprintf(line, sizeof line, "\r[%s] %5.1f%%  t = %8.3f s  %9.0f steps/s  ETA %6.0f s  dt/dt_max %.2f ",
+                  bar.c_str(), 100 * frac, p.time, p.stepsPerSecond, eta, p.dtOverDtMax);
+    std::fputs(line, stderr);
+    if (p.step >= p.totalSteps) std::fputs("\n", stderr);
+  } else {
+    std::snprintf(line, sizeof line, "progress %5.1f%% step %lld/%lld t=%.3f s %.0f steps/s ETA %.0f s\n", 100 * frac,
+                  static_cast<long long>(p.step), static_cast<long long>(p.totalSteps), p.time, p.stepsPerSecond, eta);
+    std::fputs(line, stderr);
+  }
+  std::fflush(stderr);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"chute-cli: 2D molecular dynamics of disks flowing down an inclined chute (Poeschel 1992).\n"
+               "Runs a preset or a scenario file and writes energy.csv, profile_*.csv, scenario.json and\n"
+               "checkpoint.chk into the output folder.\n\nPresets:\n" + presetList()};
+  app.set_version_flag("--version", std::string("chute-cli ") + GRAN_VERSION);
+  std::string presetName, scenarioPath, resume, outDir;
+  double time = -1;
+  long long steps = -1;
+  std::optional<double> angle, roughness, dt, radius;
+  std::optional<int> n, threads;
+  std::optional<unsigned long long> seed;
+  std::optional<std::string> bed, scheme;
+  bool allowUnstable = false, quiet = false, listPresets = false, printScenario = false, noCheckpoint = false;
+  double energyInterval = 0.01;
+  std::vector<double> profileAt;
+  std::optional<double> binWidth, window;
+
+  auto* src = app.add_option_group("source", "what to run (one of)");
+  src->add_option("--preset", presetName, "a named scenario (see --list-presets)");
+  src->add_option("--scenario", scenarioPath, "a scenario JSON file");
+  src->add_option("--resume", resume, "continue from a checkpoint file");
+  src->require_option(0, 1);
+  app.add_option("--time", time, "simulated time to run [s]");
+  app.add_option("--steps", steps, "steps to run (instead of --time)");
+  app.add_option("--out", outDir, "output folder (default out/<preset>)");
+  app.add_option("--angle", angle, "chute angle [deg], -90..90");
+  app.add_option("--roughness", roughness, "bed roughness r in [0, 1] (0 smooth, 1 the paper's rough bed)");
+  app.add_option("--bed", bed, "bed kind: smooth (r = 0) or rough (r = 1)")->check(CLI::IsMember({"smooth", "rough"}));
+  app.add_option("--n", n, "number of disks");
+  app.add_option("--radius", radius, "disk radius R [m]");
+  app.add_option("--seed", seed, "random seed (bed and initial lattice)");
+  app.add_option("--dt", dt, "time step [s]");
+  app.add_option("--scheme", scheme, "integrator: gear6 (the paper's), gear6-pec2, verlet")
+      ->check(CLI::IsMember({"gear6", "gear6-pec2", "verlet"}));
+  app.add_flag("--allow-unstable-dt", allowUnstable, "run even if dt is above the stability estimate (warns)");
+  app.add_option("--threads", threads, "threads for the force loop");
+  app.add_option("--energy-interval", energyInterval, "sampling interval of energy.csv [s]");
+  app.add_option("--profile-at", profileAt, "extra height profiles centred on these times [s]")->delimiter(',');
+  app.add_option("--bin-width", binWidth, "profile bin width [R]");
+  app.add_option("--window", window, "profile averaging window [s]");
+  app.add_flag("--no-checkpoint", noCheckpoint, "do not write checkpoint.chk");
+  app.add_flag("--quiet,-q", quiet, "no progress output");
+  app.add_flag("--list-presets", listPresets, "list the presets and exit");
+  app.add_flag("--print-scenario", printScenario, "print the scenario JSON that would run, and exit");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  if (listPresets) {
+    for (const auto& p : gran::presets())
+      std::cout << p.name << "\t" << p.title << "\n    " << p.description << "\n    full run: " << p.suggestedTime
+                << " s\n";
+    return 0;
+  }
+  try {
+    gran::RunSpec spec;
+    if (!resume.empty()) {
+      spec.resumeFrom = resume;
+      spec.scenarioName = "resumed from " + resume;
+      if (angle || roughness || bed || n || radius || seed || dt || scheme || threads || binWidth || window)
+        throw gran::ValidationError("--resume: parameter overrides cannot be applied to a checkpoint");
+    } else {
+      if (scenarioPath.empty() && presetName.empty()) presetName = "demo";
+      gran::SimParams p = scenarioPath.empty() ? gran::preset(presetName) : gran::loadScenario(scenarioPath);
+      spec.scenarioName = scenarioPath.empty() ? presetName : scenarioPath;
+      if (angle) p.angle = *angle * M_PI / 180.0;
+      if (bed) p.bed.roughness = *bed == "rough" ? 1.0 : 0.0;
+      if (roughness) p.bed.roughness = *roughness;
+      if (n) {
+        if (!p.particles.empty()) throw gran::ValidationError("--n: the scenario lists its particles explicitly");
+        p.n = *n;
+      }
+      if (radius) p.radius = *radius;
+      if (seed) p.seed = *seed;
+      if (dt) p.dt = *dt;
+      if (scheme) p.scheme = *scheme == "gear6" ? gran::Scheme::Gear6
+                             : *scheme == "verlet" ? gran::Scheme::VelocityVerlet
+                                                   : gran::Scheme::Gear6PEC2;
+      if (allowUnstable) p.allowUnstableDt = true;
+      if (threads) p.threads = *threads;
+      if (binWidth) p.profile.binWidth = *binWidth;
+      if (window) p.profile.window = *window;
+      p.validate();
+      if (printScenario) {
+        std::cout << gran::scenarioToJson(p) << "\n";
+        return 0;
+      }
+      spec.params = p;
+      if (time < 0 && steps < 0) {
+        for (const auto& info : gran::presets())
+          if (info.name == presetName) time = info.suggestedTime;
+        if (time < 0) throw gran::ValidationError("--time or --steps: give the length of the run");
+      }
+    }
+    if (time >= 0 && steps >= 0) throw gran::ValidationError("--time and --steps: give only one");
+    if (!(time >= 0) && steps < 0) throw gran::ValidationError("--time or --steps: give the length of the run");
+    spec.duration = time;
+    spec.steps = steps;
+    spec.outDir = outDir.empty() ? "out/" + (presetName.empty() ? std::string("run") : presetName) : outDir;
+    spec.energyInterval = energyInterval;
+    spec.profileTimes = profileAt;
+    spec.writeCheckpoint = !noCheckpoint;
+    const bool tty = ::isatty(STDERR_FILENO);
+    auto outcome = gran::runBatch(spec, quiet ? std::function<void(const gran::RunProgress&)>{}
+                                              : [tty](const gran::RunProgress& p) { progressBar(p, tty); });
+    for (const auto& w : outcome.warnings) std::cerr << "warning: " << w << "\n";
+    if (!quiet) {
+      std::cerr << "ran " << outcome.stepsDone << " steps in " << outcome.wallSeconds << " s";
+      if (outcome.wallSeconds > 0) std::cerr << " (" << outcome.stepsDone / outcome.wallSeconds << " steps/s)";
+      std::cerr << "\n";
+      for (const auto& f : outcome.files) std::cerr << "wrote " << f << "\n";
+    }
+    if (!outcome.ok) {
+      std::cerr << "error: " << outcome.message << "\n";
+      return 3;
+    }
+    return 0;
+  } catch (const gran::ValidationError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,117 @@
+// SPDX-License-Identifier: MIT
+// The paper's block rule (Pöschel 1992, §3.2; physics.md §1.8): two disks that have stayed within lambda R
+// of each other continuously for T_c are bonded; clusters are the connected components (union-find).
+// Pairs are checked every cluster.checkInterval, so a bond time is late by at most that interval, and an
+// excursion beyond lambda R shorter than it can be missed; the interval is written into every export.
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "state.hpp"
+
+namespace gran {
+namespace {
+
+struct UnionFind {
+  std::vector<int> parent, size;
+  explicit UnionFind(int n) : parent(n), size(n, 1) { std::iota(parent.begin(), parent.end(), 0); }
+  int find(int a) {
+    while (parent[a] != a) {
+      parent[a] = parent[parent[a]];
+      a = parent[a];
+    }
+    return a;
+  }
+  void unite(int a, int b) {
+    a = find(a);
+    b = find(b);
+    if (a == b) return;
+    if (size[a] < size[b]) std::swap(a, b);
+    parent[b] = a;
+    size[a] += size[b];
+  }
+};
+
+std::int64_t checkSteps(const SimParams& p, double dt) {
+  return std::max<std::int64_t>(1, std::llround(p.cluster.checkInterval / dt));
+}
+
+}  // namespace
+
+void Simulation::Impl::updateClusters(bool force) {
+  if (!p.cluster.enabled) {
+    s.timers.clear();
+    recomputeClusterSummary();
+    return;
+  }
+  if (!force && s.lastClusterCheck >= 0 && s.step - s.lastClusterCheck < checkSteps(p, s.dt)) return;
+  s.lastClusterCheck = s.step;
+  const int n = s.n;
+  const double now = s.time();
+  const double L = s.length, hL = 0.5 * L;
+  const double lam = p.cluster.lambda;
+  double rMax = c.rMax;
+  // Candidates within lambda * (r_i + r_j)/2 (= lambda R for equal disks).
+  grid.build(s.X[0].data(), s.Z[0].data(), static_cast<std::size_t>(n), L, lam * rMax);
+  std::vector<std::uint64_t> keys;
+  keys.reserve(static_cast<std::size_t>(n) * 3);
+  const double* x = s.X[0].data();
+  const double* z = s.Z[0].data();
+  grid.forEachCandidate([&](std::uint32_t a, std::uint32_t b) {
+    const double cut = 0.5 * lam * (c.radius[a] + c.radius[b]);
+    const double dx = detail::minImage(x[a] - x[b], L, hL), dz = z[a] - z[b];
+    if (dx * dx + dz * dz < cut * cut) {
+      if (a > b) std::swap(a, b);
+      keys.push_back((static_cast<std::uint64_t>(a) << 32) | b);
+    }
+  });
+  std::sort(keys.begin(), keys.end());
+  // Merge with the previous timers: a pair still inside keeps its entry time, a new pair starts now,
+  // a pair that left is erased (its next entry restarts the clock).
+  std::vector<detail::PairTimer> next;
+  next.reserve(keys.size());
+  std::size_t o = 0;
+  for (const std::uint64_t k : keys) {
+    while (o < s.timers.size() && s.timers[o].key < k) ++o;
+    const bool kept = o < s.timers.size() && s.timers[o].key == k;
+    next.push_back({k, kept ? s.timers[o].since : now});
+  }
+  s.timers.swap(next);
+  recomputeClusterSummary();
+}
+
+void Simulation::Impl::recomputeClusterSummary() {
+  const int n = s.n;
+  const double now = s.time();
+  // Bonded once the pair has been together for T_c; the tolerance absorbs the rounding of step * dt.
+  const double tc = p.cluster.persistence - 1e-6 * s.dt;
+  UnionFind uf(n);
+  std::int64_t bonded = 0;
+  for (const auto& t : s.timers) {
+    if (now - t.since >= tc) {
+      uf.unite(static_cast<int>(t.key >> 32), static_cast<int>(t.key & 0xffffffffu));
+      ++bonded;
+    }
+  }
+  ClusterSummary& out = clusters;
+  out.clusterId.assign(static_cast<std::size_t>(n), -1);
+  out.count = 0;
+  out.largest = 0;
+  out.bondedPairs = bonded;
+  std::vector<int> rootId(static_cast<std::size_t>(n), -1);
+  int members = 0;
+  // Number clusters in order of their lowest particle index: deterministic.
+  for (int i = 0; i < n; ++i) {
+    const int r = uf.find(i);
+    if (uf.size[r] < p.cluster.minClusterSize) continue;
+    if (rootId[r] < 0) {
+      rootId[r] = out.count++;
+      out.largest = std::max(out.largest, uf.size[r]);
+    }
+    out.clusterId[i] = rootId[r];
+    ++members;
+  }
+  out.fraction = n > 0 ? static_cast<double>(members) / n : 0.0;
+}
+
+}  // namespace gran

@@ -1,0 +1,10 @@
+# SPDX-License-Identifier: MIT
+find_package(GTest REQUIRED)
+include(GoogleTest)
+add_subdirectory(engine)
+if(GRAN_BUILD_GUI)
+  add_subdirectory(ui)
+endif()
+if(GRAN_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
