@@ -50,26 +50,26 @@ void Simulation::Impl::updateClusters(bool force) {
   const double now = s.time();
   const double L = s.length, hL = 0.5 * L;
   const double lam = p.cluster.lambda;
-  double rMax = c.rMax;
-  // Candidates within lambda * (r_i + r_j)/2 (= lambda R for equal disks).
-  grid.build(s.X[0].data(), s.Z[0].data(), static_cast<std::size_t>(n), L, lam * rMax);
-  std::vector<std::uint64_t> keys;
-  keys.reserve(static_cast<std::size_t>(n) * 3);
+  // Candidates come from the neighbour rows, which reach lambda (r_i + r_j)/2 + skin (neighbours.cpp) and
+  // are valid while no particle has moved half a skin; rows are sorted, so the keys come out sorted.
+  if (needsRebuild()) rebuildNeighbours(false);
+  std::vector<std::uint64_t>& keys = clusterKeys;
+  keys.clear();
   const double* x = s.X[0].data();
   const double* z = s.Z[0].data();
-  grid.forEachCandidate([&](std::uint32_t a, std::uint32_t b) {
-    const double cut = 0.5 * lam * (c.radius[a] + c.radius[b]);
-    const double dx = detail::minImage(x[a] - x[b], L, hL), dz = z[a] - z[b];
-    if (dx * dx + dz * dz < cut * cut) {
-      if (a > b) std::swap(a, b);
-      keys.push_back((static_cast<std::uint64_t>(a) << 32) | b);
+  for (int i = 0; i < n; ++i) {
+    const double xi = x[i], zi = z[i], ri = c.radius[i];
+    for (std::uint32_t k = nbMobile.start[i]; k < nbMobile.start[i + 1]; ++k) {
+      const std::uint32_t j = nbMobile.items[k];
+      const double cut = 0.5 * lam * (ri + c.radius[j]);
+      const double dx = detail::minImage(xi - x[j], L, hL), dz = zi - z[j];
+      if (dx * dx + dz * dz < cut * cut) keys.push_back((static_cast<std::uint64_t>(i) << 32) | j);
     }
-  });
-  std::sort(keys.begin(), keys.end());
+  }
   // Merge with the previous timers: a pair still inside keeps its entry time, a new pair starts now,
   // a pair that left is erased (its next entry restarts the clock).
-  std::vector<detail::PairTimer> next;
-  next.reserve(keys.size());
+  std::vector<detail::PairTimer>& next = timerScratch;
+  next.clear();
   std::size_t o = 0;
   for (const std::uint64_t k : keys) {
     while (o < s.timers.size() && s.timers[o].key < k) ++o;

@@ -88,6 +88,7 @@ void forcePass(Simulation::Impl& m) {
   const double* __restrict bz = s.fixZ.data();
   const double* __restrict br = s.fixR.data();
 
+  const double uniformMeff = c.uniformMeff;
   // Gravity, tilted (physics.md §1.1): F = m (-g sin a, -g cos a).
   for (int i = 0; i < n; ++i) {
     fx[i] = mass[i] * c.gx;
@@ -101,7 +102,8 @@ void forcePass(Simulation::Impl& m) {
     for (std::uint32_t k = mStart[i]; k < mStart[i + 1]; ++k) {
       const std::uint32_t j = mItems[k];
       double fxo, fzo, tio, tjo;
-      const double meff = 1.0 / (imi + im[j]);
+      // Equal masses (the paper's case) skip the division; the branch is the same for every pair.
+      const double meff = uniformMeff > 0 ? uniformMeff : 1.0 / (imi + im[j]);
       if (law(minImage(xi - x[j], L, hL), zi - z[j], vxi - vx[j], vzi - vz[j], wi, om[j], ri, rad[j], meff, fxo,
               fzo, tio, tjo, sums)) {
         fxi += fxo;

@@ -25,38 +25,27 @@ struct Family {
   std::size_t n;
 };
 
-/// Predictor: Pascal-triangle update, exact for polynomials of degree K-1 (physics.md §3.1).
+// Out-of-line kernels with restrict-qualified parameters: GCC vectorises these, but not the same loops
+// inlined through the Family struct (it cannot prove the arrays disjoint there). integrator.cpp.
+void predict6(double* __restrict y0, double* __restrict y1, double* __restrict y2, double* __restrict y3,
+              double* __restrict y4, double* __restrict y5, double* __restrict v, double invDt, std::size_t n);
+void predict4(double* __restrict y0, double* __restrict y1, double* __restrict y2, double* __restrict y3,
+              double* __restrict v, double invDt, std::size_t n);
+void correct6(double* __restrict y0, double* __restrict y1, double* __restrict y2, double* __restrict y3,
+              double* __restrict y4, double* __restrict y5, double* __restrict v, const double* __restrict force,
+              const double* __restrict invMass, double halfDt2, double invDt, std::size_t n);
+void correct4(double* __restrict y0, double* __restrict y1, double* __restrict y2, double* __restrict y3,
+              double* __restrict v, const double* __restrict force, const double* __restrict invMass,
+              double halfDt2, double invDt, std::size_t n);
+
+/// Predictor: Pascal-triangle update, exact for polynomials of degree K-1 (physics.md §3.1):
+/// y_i^p = sum_{k >= i} C(k, i) y_k. Also sets vel = y1^p / dt for the force pass.
 template <int K>
 inline void gearPredict(Family<K>& f, double invDt) {
-  double* __restrict y0 = f.y[0];
-  double* __restrict y1 = f.y[1];
-  double* __restrict y2 = f.y[2];
-  double* __restrict y3 = f.y[3];
-  double* __restrict v = f.vel;
-  if constexpr (K == 6) {
-    double* __restrict y4 = f.y[4];
-    double* __restrict y5 = f.y[5];
-    for (std::size_t i = 0; i < f.n; ++i) {
-      const double a0 = y0[i], a1 = y1[i], a2 = y2[i], a3 = y3[i], a4 = y4[i], a5 = y5[i];
-      y0[i] = a0 + a1 + a2 + a3 + a4 + a5;
-      const double p1 = a1 + 2.0 * a2 + 3.0 * a3 + 4.0 * a4 + 5.0 * a5;
-      y1[i] = p1;
-      y2[i] = a2 + 3.0 * a3 + 6.0 * a4 + 10.0 * a5;
-      y3[i] = a3 + 4.0 * a4 + 10.0 * a5;
-      y4[i] = a4 + 5.0 * a5;
-      v[i] = p1 * invDt;
-    }
-  } else {
-    static_assert(K == 4, "Gear families have 6 or 4 values");
-    for (std::size_t i = 0; i < f.n; ++i) {
-      const double a0 = y0[i], a1 = y1[i], a2 = y2[i], a3 = y3[i];
-      y0[i] = a0 + a1 + a2 + a3;
-      const double p1 = a1 + 2.0 * a2 + 3.0 * a3;
-      y1[i] = p1;
-      y2[i] = a2 + 3.0 * a3;
-      v[i] = p1 * invDt;
-    }
-  }
+  if constexpr (K == 6)
+    predict6(f.y[0], f.y[1], f.y[2], f.y[3], f.y[4], f.y[5], f.vel, invDt, f.n);
+  else
+    predict4(f.y[0], f.y[1], f.y[2], f.y[3], f.vel, invDt, f.n);
 }
 
 /// Corrector: Delta = dt^2/2 a - y2, y_k += c_k Delta (physics.md §3.1). Velocities are refreshed for a
@@ -65,16 +54,10 @@ inline void gearPredict(Family<K>& f, double invDt) {
 /// dt^2/2 a_2 - y2, which is the same formula, so y_k = y_k^p + c_k Delta_2 exactly.
 template <int K>
 inline void gearCorrect(Family<K>& f, double halfDt2, double invDt) {
-  const double* c = (K == 6) ? kGear6 : kGear4;
-  const double* __restrict force = f.force;
-  const double* __restrict im = f.invMass;
-  double* __restrict y2 = f.y[2];
-  double* __restrict v = f.vel;
-  for (std::size_t i = 0; i < f.n; ++i) {
-    const double d = halfDt2 * force[i] * im[i] - y2[i];
-    for (int k = 0; k < K; ++k) f.y[k][i] += c[k] * d;
-    v[i] = f.y[1][i] * invDt;
-  }
+  if constexpr (K == 6)
+    correct6(f.y[0], f.y[1], f.y[2], f.y[3], f.y[4], f.y[5], f.vel, f.force, f.invMass, halfDt2, invDt, f.n);
+  else
+    correct4(f.y[0], f.y[1], f.y[2], f.y[3], f.vel, f.force, f.invMass, halfDt2, invDt, f.n);
 }
 
 /// Velocity Verlet, first half (LAMMPS fix nve/sphere initial_integrate): v += dt/2 a; x += dt v.

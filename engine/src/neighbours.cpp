@@ -10,20 +10,32 @@ namespace gran {
 
 using detail::minImage;
 
+namespace {
+
+// Number of particles that moved more than sqrt(lim2) since the build; branch-free so it vectorises.
+// A moved distance is the minimum image, valid while no particle moves L/2 between builds.
+std::size_t movedCount(const double* __restrict x, const double* __restrict z, const double* __restrict rx,
+                       const double* __restrict rz, std::size_t n, double L, double lim2) {
+  const double hL = 0.5 * L;
+  std::size_t moved = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    double dx = x[i] - rx[i];
+    dx -= dx > hL ? L : 0.0;
+    dx += dx < -hL ? L : 0.0;
+    const double dz = z[i] - rz[i];
+    // !(d2 <= lim2) also counts NaN as moved.
+    moved += !(dx * dx + dz * dz <= lim2) ? 1u : 0u;
+  }
+  return moved;
+}
+
+}  // namespace
+
 bool Simulation::Impl::needsRebuild() const {
   if (!listValid) return true;
   const double half = 0.5 * p.skin * p.radius;
-  const double lim2 = half * half;
-  const double L = s.length, hL = 0.5 * L;
-  const double* x = s.X[0].data();
-  const double* z = s.Z[0].data();
-  const double* rx = s.refX.data();
-  const double* rz = s.refZ.data();
-  for (int i = 0; i < s.n; ++i) {
-    const double dx = minImage(x[i] - rx[i], L, hL), dz = z[i] - rz[i];
-    if (dx * dx + dz * dz > lim2 || !std::isfinite(dz)) return true;
-  }
-  return false;
+  return movedCount(s.X[0].data(), s.Z[0].data(), s.refX.data(), s.refZ.data(), static_cast<std::size_t>(s.n),
+                    s.length, half * half) > 0;
 }
 
 void Simulation::Impl::rebuildNeighbours(bool fromReference) {
@@ -49,7 +61,8 @@ void Simulation::Impl::rebuildNeighbours(bool fromReference) {
       rMaxAll = std::max(rMaxAll, s.fixR[k]);
     }
   }
-  const double cell = 2.0 * rMaxAll + skinAbs;
+  const double clusterReach = p.cluster.enabled ? 0.5 * p.cluster.lambda : 0.0;
+  const double cell = std::max(2.0 * rMaxAll, 2.0 * clusterReach * c.rMax) + skinAbs;
   const double L = s.length, hL = 0.5 * L;
   grid.build(allX.data(), allZ.data(), allX.size(), L, cell);
 
@@ -62,7 +75,9 @@ void Simulation::Impl::rebuildNeighbours(bool fromReference) {
     const double ra = c.radius[a];
     const double rb = b < un ? c.radius[b] : s.fixR[gridFixed[b - un]];
     const double dx = minImage(allX[a] - allX[b], L, hL), dz = allZ[a] - allZ[b];
-    const double cut = ra + rb + skinAbs;
+    // Mobile pairs are listed out to the cluster distance as well, so the cluster check can use the rows.
+    const double reach = b < un ? std::max(ra + rb, clusterReach * (ra + rb)) : ra + rb;
+    const double cut = reach + skinAbs;
     if (dx * dx + dz * dz >= cut * cut) return;
     if (b < un)
       pairScratch.emplace_back(a, b);
@@ -70,6 +85,9 @@ void Simulation::Impl::rebuildNeighbours(bool fromReference) {
       fixedPairs.emplace_back(a, gridFixed[b - un]);
   });
   nbMobile.assign(static_cast<std::size_t>(n), pairScratch);
+  // Partners in ascending order: deterministic, cache-friendlier, and the cluster keys come out sorted.
+  for (int i = 0; i < n; ++i)
+    std::sort(nbMobile.items.begin() + nbMobile.start[i], nbMobile.items.begin() + nbMobile.start[i + 1]);
   nbFixed.assign(static_cast<std::size_t>(n), fixedPairs);
   listValid = true;
 }

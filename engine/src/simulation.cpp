@@ -69,6 +69,9 @@ void Simulation::Impl::initConstants() {
     c.rMax = std::max(c.rMax, r);
   }
   c.Rs = p.bed.radiusRatio * p.radius;
+  c.uniformMeff = n > 0 ? 0.5 * c.mass[0] : 0.0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (c.mass[i] != c.mass[0]) c.uniformMeff = 0.0;
   setGravity();
 }
 

@@ -51,6 +51,7 @@ struct Constants {
   double gx = 0, gz = 0;  // gravity [m/s^2]
   double rMax = 0;        // largest mobile radius
   double Rs = 0;          // bed disk radius
+  double uniformMeff = 0; // m/2 when all mobile masses are equal, else 0
 };
 
 }  // namespace gran::detail
@@ -78,6 +79,8 @@ struct Simulation::Impl {
   double dissPower = 0;                         // dissipated power of the last force pass [W]
   int contacts = 0;
   ClusterSummary clusters;
+  std::vector<std::uint64_t> clusterKeys;       // scratch of updateClusters
+  std::vector<detail::PairTimer> timerScratch;  // scratch of updateClusters
   std::vector<std::array<double, 2>> energyHistory;  // (t, E_tr) samples for the guard
   mutable std::vector<FixedDisk> fixedCache;    // fixedDisks() view, refreshed when bedVersion changes
   mutable std::int64_t fixedCacheVersion = -1;

@@ -1,0 +1,73 @@
+// SPDX-License-Identifier: MIT
+// Gear predictor and corrector loops (physics.md §3.1, coefficients §3.2).
+#include "integrator.hpp"
+
+namespace gran::detail {
+
+// Compiled for AVX2 and for the baseline, chosen at run time: the same arithmetic (no FMA: the build uses
+// -ffp-contract=off), so results are identical on every machine.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
+#define GRAN_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define GRAN_CLONES
+#endif
+
+GRAN_CLONES void predict6(double* __restrict y0, double* __restrict y1, double* __restrict y2, double* __restrict y3,
+              double* __restrict y4, double* __restrict y5, double* __restrict v, double invDt, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const double a0 = y0[i], a1 = y1[i], a2 = y2[i], a3 = y3[i], a4 = y4[i], a5 = y5[i];
+    y0[i] = a0 + a1 + a2 + a3 + a4 + a5;
+    const double p1 = a1 + 2.0 * a2 + 3.0 * a3 + 4.0 * a4 + 5.0 * a5;
+    y1[i] = p1;
+    y2[i] = a2 + 3.0 * a3 + 6.0 * a4 + 10.0 * a5;
+    y3[i] = a3 + 4.0 * a4 + 10.0 * a5;
+    y4[i] = a4 + 5.0 * a5;
+    v[i] = p1 * invDt;
+  }
+}
+
+GRAN_CLONES void predict4(double* __restrict y0, double* __restrict y1, double* __restrict y2, double* __restrict y3,
+              double* __restrict v, double invDt, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const double a0 = y0[i], a1 = y1[i], a2 = y2[i], a3 = y3[i];
+    y0[i] = a0 + a1 + a2 + a3;
+    const double p1 = a1 + 2.0 * a2 + 3.0 * a3;
+    y1[i] = p1;
+    y2[i] = a2 + 3.0 * a3;
+    v[i] = p1 * invDt;
+  }
+}
+
+GRAN_CLONES void correct6(double* __restrict y0, double* __restrict y1, double* __restrict y2, double* __restrict y3,
+              double* __restrict y4, double* __restrict y5, double* __restrict v, const double* __restrict force,
+              const double* __restrict invMass, double halfDt2, double invDt, std::size_t n) {
+  constexpr double c0 = kGear6[0], c1 = kGear6[1], c3 = kGear6[3], c4 = kGear6[4], c5 = kGear6[5];
+  for (std::size_t i = 0; i < n; ++i) {
+    const double d = halfDt2 * force[i] * invMass[i] - y2[i];
+    y0[i] += c0 * d;
+    const double p1 = y1[i] + c1 * d;
+    y1[i] = p1;
+    y2[i] += d;  // c2 = 1
+    y3[i] += c3 * d;
+    y4[i] += c4 * d;
+    y5[i] += c5 * d;
+    v[i] = p1 * invDt;
+  }
+}
+
+GRAN_CLONES void correct4(double* __restrict y0, double* __restrict y1, double* __restrict y2, double* __restrict y3,
+              double* __restrict v, const double* __restrict force, const double* __restrict invMass,
+              double halfDt2, double invDt, std::size_t n) {
+  constexpr double c0 = kGear4[0], c1 = kGear4[1], c3 = kGear4[3];
+  for (std::size_t i = 0; i < n; ++i) {
+    const double d = halfDt2 * force[i] * invMass[i] - y2[i];
+    y0[i] += c0 * d;
+    const double p1 = y1[i] + c1 * d;
+    y1[i] = p1;
+    y2[i] += d;
+    y3[i] += c3 * d;
+    v[i] = p1 * invDt;
+  }
+}
+
+}  // namespace gran::detail
