@@ -49,6 +49,8 @@ int main(int argc, char** argv) {
   CLI::App app{"chute-cli: 2D molecular dynamics of disks flowing down an inclined chute (Poeschel 1992).\n"
                "Runs a preset or a scenario file and writes energy.csv, profile_*.csv, scenario.json and\n"
                "checkpoint.chk into the output folder.\n\nPresets:\n" + presetList()};
+  // One-line reasons for bad flags (exit code 2 from CLI11's parse errors, 0 for --help).
+  app.failure_message([](const CLI::App*, const CLI::Error& e) { return std::string("error: ") + e.what() + "\n"; });
   app.set_version_flag("--version", std::string("chute-cli ") + GRAN_VERSION);
   std::string presetName, scenarioPath, resume, outDir;
   double time = -1;
@@ -57,6 +59,8 @@ int main(int argc, char** argv) {
   std::optional<int> n, threads;
   std::optional<unsigned long long> seed;
   std::optional<std::string> bed, scheme;
+  app.footer("Exit codes: 0 success, 1 file error, 2 bad input, 3 the run blew up (see the message).\n"
+             "Example: chute-cli --preset paper-smooth-20 --time 120 --profile-at 90,110 --out out/smooth");
   bool allowUnstable = false, quiet = false, listPresets = false, printScenario = false, noCheckpoint = false;
   double energyInterval = 0.01;
   std::vector<double> profileAt;
@@ -93,7 +97,8 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
   }
   if (listPresets) {
     for (const auto& p : gran::presets())

@@ -1,7 +1,12 @@
 // SPDX-License-Identifier: MIT
-// The force pass: gravity, then every contact in the neighbour rows (mobile-mobile, mobile-bed), then the
-// large fixed disks. The pair arithmetic is contact_law.hpp's evaluateContact, written out so the compiler
-// keeps i's sums in registers; tests/engine/forces_test.cpp checks the two agree.
+// The force pass, in two phases so that results do not depend on the number of threads (issue 5):
+//  1. every listed mobile-mobile pair is evaluated once and its force and torques stored in its slot;
+//  2. every disk sums, in a fixed order, gravity, the slots of its pairs (as partner, then as owner) and
+//     its contacts with fixed disks.
+// Each phase is split into fixed chunks of disks; scalar sums (dissipated power, contact count) are reduced
+// chunk by chunk in chunk order. Threads only decide who computes a chunk, never the order of a sum, so one
+// thread and many give bit-identical states. The pair arithmetic is contact_law.hpp's evaluateContact,
+// written out for speed; tests check the two agree.
 #include <algorithm>
 #include <cmath>
 
@@ -13,17 +18,15 @@ namespace {
 
 using detail::minImage;
 
-struct Sums {
-  double maxXi = 0, diss = 0;
-  int contacts = 0;
-};
+constexpr int kChunk = 512;  // disks per chunk: fixed, so the reduction order is fixed
+
+using Sums = Simulation::Impl::ForceSums;
 
 template <bool kLiteral, bool kContactLever, bool kClamp>
 struct PairKernel {
   double kN, gN, gS, mu;
 
-  // One contact between i and a partner with velocity (vjx, vjz), spin wj, radius rj.
-  // Returns true if touching; accumulates force/torque on i into (fx, fz, ti) and returns j's torque.
+  // One contact; returns false if not touching. (fxo, fzo) is the force on i, tio and tjo the torques.
   inline bool operator()(double dx, double dz, double dvx, double dvz, double wi, double wj, double ri,
                          double rj, double meff, double& fxo, double& fzo, double& tio, double& tjo,
                          Sums& sums) const {
@@ -82,64 +85,100 @@ void forcePass(Simulation::Impl& m) {
   double* __restrict tq = m.tq.data();
   const std::uint32_t* __restrict mStart = m.nbMobile.start.data();
   const std::uint32_t* __restrict mItems = m.nbMobile.items.data();
+  const std::uint32_t* __restrict inStart = m.nbIncoming.start.data();
+  const std::uint32_t* __restrict inItems = m.nbIncoming.items.data();
   const std::uint32_t* __restrict bStart = m.nbFixed.start.data();
   const std::uint32_t* __restrict bItems = m.nbFixed.items.data();
   const double* __restrict bx = s.fixX.data();
   const double* __restrict bz = s.fixZ.data();
   const double* __restrict br = s.fixR.data();
-
+  const std::size_t pairs = m.nbMobile.items.size();
+  m.pairF.resize(4 * pairs);
+  double* __restrict pf = m.pairF.data();
   const double uniformMeff = c.uniformMeff;
-  // Gravity, tilted (physics.md §1.1): F = m (-g sin a, -g cos a).
-  for (int i = 0; i < n; ++i) {
-    fx[i] = mass[i] * c.gx;
-    fz[i] = mass[i] * c.gz;
-    tq[i] = 0.0;
+  const double gx = c.gx, gz = c.gz;
+  const int chunks = (n + kChunk - 1) / kChunk;
+  m.chunkSums.resize(static_cast<std::size_t>(2 * chunks));
+  Sums* chunkSums = m.chunkSums.data();
+  const int threads = std::min(m.p.threads, std::max(1, chunks));
+
+  // Phase 1: each mobile pair once, into its slot (zeros when not touching).
+  auto pairPhase = [&](int ch) {
+      Sums sums;
+      const int i1 = std::min(n, (ch + 1) * kChunk);
+      for (int i = ch * kChunk; i < i1; ++i) {
+        const double xi = x[i], zi = z[i], vxi = vx[i], vzi = vz[i], wi = om[i], ri = rad[i], imi = im[i];
+        for (std::uint32_t k = mStart[i]; k < mStart[i + 1]; ++k) {
+          const std::uint32_t j = mItems[k];
+          double* slot = pf + 4 * k;
+          // Equal masses (the paper's case) skip the division; the branch is the same for every pair.
+          const double meff = uniformMeff > 0 ? uniformMeff : 1.0 / (imi + im[j]);
+          if (!law(minImage(xi - x[j], L, hL), zi - z[j], vxi - vx[j], vzi - vz[j], wi, om[j], ri, rad[j], meff,
+                   slot[0], slot[1], slot[2], slot[3], sums)) {
+            slot[0] = slot[1] = slot[2] = slot[3] = 0.0;
+          }
+        }
+      }
+      chunkSums[ch] = sums;
+    };
+  // Phase 2: each disk gathers in a fixed order: gravity, pairs where it is the partner (ascending owner),
+  // its own pairs (ascending partner), then the fixed disks.
+  auto gatherPhase = [&](int ch) {
+      Sums sums;
+      const int i1 = std::min(n, (ch + 1) * kChunk);
+      for (int i = ch * kChunk; i < i1; ++i) {
+        double fxi = mass[i] * gx, fzi = mass[i] * gz, ti = 0.0;
+        for (std::uint32_t q = inStart[i]; q < inStart[i + 1]; ++q) {
+          const double* slot = pf + 4 * inItems[q];
+          fxi -= slot[0];
+          fzi -= slot[1];
+          ti += slot[3];
+        }
+        for (std::uint32_t k = mStart[i]; k < mStart[i + 1]; ++k) {
+          const double* slot = pf + 4 * k;
+          fxi += slot[0];
+          fzi += slot[1];
+          ti += slot[2];
+        }
+        const double xi = x[i], zi = z[i], vxi = vx[i], vzi = vz[i], wi = om[i], ri = rad[i];
+        auto fixedContact = [&](std::uint32_t j) {
+          double fxo, fzo, tio, tjo;
+          if (law(minImage(xi - bx[j], L, hL), zi - bz[j], vxi, vzi, wi, 0.0, ri, br[j], meffBed[i], fxo, fzo, tio,
+                  tjo, sums)) {
+            fxi += fxo;
+            fzi += fzo;
+            ti += tio;
+          }
+        };
+        for (std::uint32_t k = bStart[i]; k < bStart[i + 1]; ++k) fixedContact(bItems[k]);
+        for (const std::uint32_t j : m.bigFixed) fixedContact(j);
+        fx[i] = fxi;
+        fz[i] = fzi;
+        tq[i] = ti;
+      }
+      chunkSums[chunks + ch] = sums;
+    };
+  if (threads > 1) {
+#pragma omp parallel num_threads(threads)
+    {
+#pragma omp for schedule(static)
+      for (int ch = 0; ch < chunks; ++ch) pairPhase(ch);
+#pragma omp for schedule(static)
+      for (int ch = 0; ch < chunks; ++ch) gatherPhase(ch);
+    }
+  } else {
+    for (int ch = 0; ch < chunks; ++ch) pairPhase(ch);
+    for (int ch = 0; ch < chunks; ++ch) gatherPhase(ch);
   }
-  Sums sums;
-  for (int i = 0; i < n; ++i) {
-    const double xi = x[i], zi = z[i], vxi = vx[i], vzi = vz[i], wi = om[i], ri = rad[i], imi = im[i];
-    double fxi = 0, fzi = 0, ti = 0;
-    for (std::uint32_t k = mStart[i]; k < mStart[i + 1]; ++k) {
-      const std::uint32_t j = mItems[k];
-      double fxo, fzo, tio, tjo;
-      // Equal masses (the paper's case) skip the division; the branch is the same for every pair.
-      const double meff = uniformMeff > 0 ? uniformMeff : 1.0 / (imi + im[j]);
-      if (law(minImage(xi - x[j], L, hL), zi - z[j], vxi - vx[j], vzi - vz[j], wi, om[j], ri, rad[j], meff, fxo,
-              fzo, tio, tjo, sums)) {
-        fxi += fxo;
-        fzi += fzo;
-        ti += tio;
-        fx[j] -= fxo;
-        fz[j] -= fzo;
-        tq[j] += tjo;
-      }
-    }
-    for (std::uint32_t k = bStart[i]; k < bStart[i + 1]; ++k) {
-      const std::uint32_t j = bItems[k];
-      double fxo, fzo, tio, tjo;
-      if (law(minImage(xi - bx[j], L, hL), zi - bz[j], vxi, vzi, wi, 0.0, ri, br[j], meffBed[i], fxo, fzo, tio,
-              tjo, sums)) {
-        fxi += fxo;
-        fzi += fzo;
-        ti += tio;
-      }
-    }
-    for (const std::uint32_t j : m.bigFixed) {
-      double fxo, fzo, tio, tjo;
-      if (law(minImage(xi - bx[j], L, hL), zi - bz[j], vxi, vzi, wi, 0.0, ri, br[j], meffBed[i], fxo, fzo, tio,
-              tjo, sums)) {
-        fxi += fxo;
-        fzi += fzo;
-        ti += tio;
-      }
-    }
-    fx[i] += fxi;
-    fz[i] += fzi;
-    tq[i] += ti;
+  Sums total;
+  for (int k = 0; k < 2 * chunks; ++k) {
+    total.maxXi = std::max(total.maxXi, chunkSums[k].maxXi);
+    total.diss += chunkSums[k].diss;
+    total.contacts += chunkSums[k].contacts;
   }
-  m.maxXi = sums.maxXi;
-  m.dissPower = sums.diss;
-  m.contacts = sums.contacts;
+  m.maxXi = total.maxXi;
+  m.dissPower = total.diss;
+  m.contacts = total.contacts;
 }
 
 }  // namespace

@@ -89,6 +89,12 @@ void Simulation::Impl::rebuildNeighbours(bool fromReference) {
   for (int i = 0; i < n; ++i)
     std::sort(nbMobile.items.begin() + nbMobile.start[i], nbMobile.items.begin() + nbMobile.start[i + 1]);
   nbFixed.assign(static_cast<std::size_t>(n), fixedPairs);
+  // Incoming slots: for each partner j, the slots k of pairs (i, j) in ascending i (rows are visited in order).
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> incoming;
+  incoming.reserve(nbMobile.items.size());
+  for (int i = 0; i < n; ++i)
+    for (std::uint32_t k = nbMobile.start[i]; k < nbMobile.start[i + 1]; ++k) incoming.emplace_back(nbMobile.items[k], k);
+  nbIncoming.assign(static_cast<std::size_t>(n), incoming);
   listValid = true;
 }
 

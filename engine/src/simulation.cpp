@@ -312,6 +312,10 @@ StepResult Simulation::step(std::int64_t count) {
            << " s of the " << toString(m.p.scheme) << " scheme (dt/dt_max = " << fmt(st.ratio)
            << "; the damping gamma_N makes the contacts stiff, physics.md §2.4). Try dt = "
            << fmt(0.8 * st.dtMax) << " s, or the gear6-pec2 scheme. ";
+      else if (why.rfind("an overlap", 0) == 0)
+        os << "The time step looks stable (dt/dt_max = " << fmt(st.ratio)
+           << "), so the overlap is probably physical: the contacts are too soft for the load (raise k_N or R), "
+              "or the initial particles overlap; raise guard.max_overlap to accept it. ";
       else
         os << "The time step looks stable (dt/dt_max = " << fmt(st.ratio)
            << "): check for overlapping initial particles or extreme parameters; a smaller dt ("

@@ -69,6 +69,13 @@ struct Simulation::Impl {
   // derived, rebuilt on demand
   std::vector<std::uint32_t> bigFixed;          // fixed disks too large for the grid (checked against all)
   detail::PairRows nbMobile, nbFixed;           // neighbour rows: mobile-mobile (j > i), mobile-fixed
+  detail::PairRows nbIncoming;                  // per disk j: slots k of pairs (i < j, j), ascending i
+  std::vector<double> pairF;                    // per mobile pair slot: fx, fz on i; torques on i and j
+  struct ForceSums {
+    double maxXi = 0, diss = 0;
+    int contacts = 0;
+  };
+  std::vector<ForceSums> chunkSums;             // per chunk of the force pass: sums reduced in chunk order
   bool listValid = false;
   detail::CellGrid grid;
   std::vector<double> allX, allZ;               // scratch for grid builds

@@ -83,7 +83,8 @@ struct ClusterParams {
 
 /// Blow-up guard (physics.md §2.5 item 3).
 struct GuardParams {
-  double maxOverlap = 0.5;        ///< largest allowed overlap [fraction of R_S]
+  double maxOverlap = 1.0;        ///< largest allowed overlap [fraction of R_S] (docs/STABILITY.md: 0.5 trips
+                                  ///< on the physical overlaps of soft piles at R = 5)
   double energyJumpFactor = 10.0; ///< E_tr may not grow by more than this factor ...
   double energyJumpWindow = 1.0;  ///< ... within this time [s]
 };

@@ -1,0 +1,18 @@
+# SPDX-License-Identifier: MIT
+# Fails if the engine includes Qt or if chute-cli links a Qt library (the engine and CLI must stay Qt-free).
+file(GLOB_RECURSE sources ${SRC}/engine/*.hpp ${SRC}/engine/*.cpp ${SRC}/engine/*.h)
+foreach(f IN LISTS sources)
+  file(STRINGS ${f} hits REGEX "#[ \t]*include[ \t]*[<\"](Q[A-Za-z]+|Qt[A-Za-z]*/)")
+  if(hits)
+    message(FATAL_ERROR "${f} includes Qt: ${hits}")
+  endif()
+endforeach()
+execute_process(COMMAND ldd ${CLI} OUTPUT_VARIABLE libs RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "ldd ${CLI} failed")
+endif()
+if(libs MATCHES "libQt")
+  message(FATAL_ERROR "chute-cli links Qt:\n${libs}")
+endif()
+list(LENGTH sources count)
+message(STATUS "engine is Qt-free: ${count} files checked; chute-cli links no Qt library")
