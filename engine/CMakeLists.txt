@@ -4,11 +4,8 @@ file(GLOB GRAN_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/
 add_library(gran_engine STATIC ${GRAN_ENGINE_SOURCES})
 add_library(gran::engine ALIAS gran_engine)
 target_include_directories(gran_engine PUBLIC include PRIVATE src)
-find_package(OpenMP REQUIRED COMPONENTS CXX)
-# OpenMP only splits fixed chunks of work among threads; sums are reduced in chunk order (forces.cpp), so
-# results do not depend on the thread count.
-target_link_libraries(gran_engine PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json Threads::Threads
-                      OpenMP::OpenMP_CXX gran_warnings)
+target_link_libraries(gran_engine PUBLIC Eigen3::Eigen Threads::Threads PRIVATE nlohmann_json::nlohmann_json
+                      gran_warnings)
 target_compile_features(gran_engine PUBLIC cxx_std_20)
 target_compile_definitions(gran_engine PUBLIC GRAN_VERSION="${PROJECT_VERSION}")
 set_target_properties(gran_engine PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -3,7 +3,7 @@
 //  1. every listed mobile-mobile pair is evaluated once and its force and torques stored in its slot;
 //  2. every disk sums, in a fixed order, gravity, the slots of its pairs (as partner, then as owner) and
 //     its contacts with fixed disks.
-// Each phase is split into fixed chunks of disks; scalar sums (dissipated power, contact count) are reduced
+// Each phase is split into fixed chunks of disks (run on the pool, thread_pool.hpp); scalar sums (dissipated power, contact count) are reduced
 // chunk by chunk in chunk order. Threads only decide who computes a chunk, never the order of a sum, so one
 // thread and many give bit-identical states. The pair arithmetic is contact_law.hpp's evaluateContact,
 // written out for speed; tests check the two agree.
@@ -100,7 +100,6 @@ void forcePass(Simulation::Impl& m) {
   const int chunks = (n + kChunk - 1) / kChunk;
   m.chunkSums.resize(static_cast<std::size_t>(2 * chunks));
   Sums* chunkSums = m.chunkSums.data();
-  const int threads = std::min(m.p.threads, std::max(1, chunks));
 
   // Phase 1: each mobile pair once, into its slot (zeros when not touching).
   auto pairPhase = [&](int ch) {
@@ -158,18 +157,10 @@ void forcePass(Simulation::Impl& m) {
       }
       chunkSums[chunks + ch] = sums;
     };
-  if (threads > 1) {
-#pragma omp parallel num_threads(threads)
-    {
-#pragma omp for schedule(static)
-      for (int ch = 0; ch < chunks; ++ch) pairPhase(ch);
-#pragma omp for schedule(static)
-      for (int ch = 0; ch < chunks; ++ch) gatherPhase(ch);
-    }
-  } else {
-    for (int ch = 0; ch < chunks; ++ch) pairPhase(ch);
-    for (int ch = 0; ch < chunks; ++ch) gatherPhase(ch);
-  }
+  // Phase 2 reads the slots of phase 1: the pool's run() returns only when every chunk is done.
+  detail::ThreadPool* pool = m.pool.get(m.p.threads);
+  detail::runChunks(pool, chunks, pairPhase);
+  detail::runChunks(pool, chunks, gatherPhase);
   Sums total;
   for (int k = 0; k < 2 * chunks; ++k) {
     total.maxXi = std::max(total.maxXi, chunkSums[k].maxXi);

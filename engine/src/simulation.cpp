@@ -9,6 +9,7 @@
 
 #include "bed.hpp"
 #include "integrator.hpp"
+#include "parallel.hpp"
 #include "rng.hpp"
 #include "state.hpp"
 
@@ -232,38 +233,41 @@ StepResult Simulation::step(std::int64_t count) {
   const auto n = static_cast<std::size_t>(s.n);
   for (std::int64_t k = 0; k < count; ++k) {
     const double dt = s.dt, invDt = 1.0 / dt, h2 = 0.5 * dt * dt;
-    Family<6> fx{{s.X[0].data(), s.X[1].data(), s.X[2].data(), s.X[3].data(), s.X[4].data(), s.X[5].data()},
-                 m.vx.data(), m.fx.data(), m.c.invMass.data(), n};
-    Family<6> fz{{s.Z[0].data(), s.Z[1].data(), s.Z[2].data(), s.Z[3].data(), s.Z[4].data(), s.Z[5].data()},
-                 m.vz.data(), m.fz.data(), m.c.invMass.data(), n};
-    Family<4> fw{{s.W[0].data(), s.W[1].data(), s.W[2].data(), s.W[3].data()}, m.om.data(), m.tq.data(),
-                 m.c.invInertia.data(), n};
     const bool verlet = m.p.scheme == Scheme::VelocityVerlet;
-    if (verlet) {
-      detail::verletFirst(fx, invDt);
-      detail::verletFirst(fz, invDt);
-      detail::verletFirst(fw, invDt);
-    } else {
-      detail::gearPredict(fx, invDt);
-      detail::gearPredict(fz, invDt);
-      detail::gearPredict(fw, invDt);
-    }
+    detail::ThreadPool* pool = m.pool.get(m.p.threads);
+    // The three coordinate families on a sub-range [b, e) of the disks (element-wise, so any split gives
+    // the same numbers).
+    auto families = [&](std::size_t b, std::size_t e, auto&& op) {
+      const std::size_t len = e - b;
+      Family<6> fx{{s.X[0].data() + b, s.X[1].data() + b, s.X[2].data() + b, s.X[3].data() + b, s.X[4].data() + b,
+                    s.X[5].data() + b},
+                   m.vx.data() + b, m.fx.data() + b, m.c.invMass.data() + b, len};
+      Family<6> fz{{s.Z[0].data() + b, s.Z[1].data() + b, s.Z[2].data() + b, s.Z[3].data() + b, s.Z[4].data() + b,
+                    s.Z[5].data() + b},
+                   m.vz.data() + b, m.fz.data() + b, m.c.invMass.data() + b, len};
+      Family<4> fw{{s.W[0].data() + b, s.W[1].data() + b, s.W[2].data() + b, s.W[3].data() + b}, m.om.data() + b,
+                   m.tq.data() + b, m.c.invInertia.data() + b, len};
+      op(fx);
+      op(fz);
+      op(fw);
+    };
+    auto forAll = [&](auto&& op) {
+      detail::forChunks(pool, n, [&](std::size_t b, std::size_t e) { families(b, e, op); });
+    };
+    if (verlet)
+      forAll([&](auto& f) { detail::verletFirst(f, invDt); });
+    else
+      forAll([&](auto& f) { detail::gearPredict(f, invDt); });
     if (m.needsRebuild()) m.rebuildNeighbours(false);
     m.computeForces();
     if (verlet) {
-      detail::verletSecond(fx, h2, invDt);
-      detail::verletSecond(fz, h2, invDt);
-      detail::verletSecond(fw, h2, invDt);
+      forAll([&](auto& f) { detail::verletSecond(f, h2, invDt); });
     } else {
-      detail::gearCorrect(fx, h2, invDt);
-      detail::gearCorrect(fz, h2, invDt);
-      detail::gearCorrect(fw, h2, invDt);
+      forAll([&](auto& f) { detail::gearCorrect(f, h2, invDt); });
       if (m.p.scheme == Scheme::Gear6PEC2) {
         // Second corrector pass: forces at the corrected state (not the paper's scheme).
         m.computeForces();
-        detail::gearCorrect(fx, h2, invDt);
-        detail::gearCorrect(fz, h2, invDt);
-        detail::gearCorrect(fw, h2, invDt);
+        forAll([&](auto& f) { detail::gearCorrect(f, h2, invDt); });
       }
     }
     s.dissipated += m.dissPower * dt;

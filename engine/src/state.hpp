@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cell_grid.hpp"
+#include "thread_pool.hpp"
 #include "gran/simulation.hpp"
 
 namespace gran::detail {
@@ -89,6 +90,7 @@ struct Simulation::Impl {
   std::vector<std::uint64_t> clusterKeys;       // scratch of updateClusters
   std::vector<detail::PairTimer> timerScratch;  // scratch of updateClusters
   std::vector<std::array<double, 2>> energyHistory;  // (t, E_tr) samples for the guard
+  detail::PoolHolder pool;                      // worker threads when params.threads > 1
   mutable std::vector<FixedDisk> fixedCache;    // fixedDisks() view, refreshed when bedVersion changes
   mutable std::int64_t fixedCacheVersion = -1;
 
