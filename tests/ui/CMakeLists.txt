@@ -1,0 +1,20 @@
+# SPDX-License-Identifier: MIT
+# Qt Test executables. Tests without GL run on the offscreen platform; the end-to-end test needs a real
+# display (QOpenGLWidget does not work on Qt 6.4's offscreen platform): CI runs ctest under xvfb-run.
+function(gran_ui_test name)
+  cmake_parse_arguments(T "NEEDS_GL" "" "" ${ARGN})
+  add_executable(${name} ${name}.cpp)
+  set_target_properties(${name} PROPERTIES AUTOMOC ON)
+  target_link_libraries(${name} PRIVATE gran_ui Qt6::Test)
+  add_test(NAME ${name} COMMAND ${name})
+  if(T_NEEDS_GL)
+    set_tests_properties(${name} PROPERTIES TIMEOUT 600)
+  else()
+    set_tests_properties(${name} PROPERTIES TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+  endif()
+endfunction()
+
+gran_ui_test(frame_to_instances_test)
+gran_ui_test(sim_controller_test)
+gran_ui_test(snapshot_export_test)
+gran_ui_test(main_window_test NEEDS_GL)

@@ -1,0 +1,194 @@
+// SPDX-License-Identifier: MIT
+// The pure mapping layer, without GL: frame -> instances, colour maps, view transform, and the sim-thread
+// helpers (energy decimation, profile window).
+#include <QTest>
+
+#include <cmath>
+
+#include "gran/presets.hpp"
+#include "gran/simulation.hpp"
+#include "ui/colormap.hpp"
+#include "ui/energy_series.hpp"
+#include "ui/frame_to_instances.hpp"
+#include "ui/profile_window.hpp"
+#include "ui/view_transform.hpp"
+
+using namespace ui;
+
+namespace {
+
+gran::Frame threeDisks() {
+  gran::Frame f;
+  f.serial = 7;
+  f.length = 100;
+  f.radius = 1;
+  f.x = {10, 20, 30};
+  f.z = {5, 5, 7};
+  f.r = {1, 1, 1.5f};
+  f.vx = {-4, -2, 0};  // fastest is disk 0: |v| = 5
+  f.vz = {3, 0, 0};
+  f.omega = {1, -2, 0};
+  f.clusterId = {-1, 0, 0};
+  f.bedX = {0, 2, 4, 6};
+  f.bedZ = {0, 0, 0, 0};
+  f.bedR = {0.66f, 0.66f, 0.66f, 0.66f};
+  return f;
+}
+
+}  // namespace
+
+class FrameToInstancesTest : public QObject {
+  Q_OBJECT
+private slots:
+  void mapsEveryDiskWithStickScaledToFastest() {
+    const auto in = frameToInstances(threeDisks(), ViewStyle{});
+    QCOMPARE(in.serial, std::uint64_t(7));
+    QCOMPARE(in.disks.size(), std::size_t(3));
+    QCOMPARE(in.maxSpeed, 5.0);
+    // Fastest particle: stick spans the radius, pointing along v.
+    QCOMPARE(in.disks[0].sx, -0.8f);
+    QCOMPARE(in.disks[0].sz, 0.6f);
+    QCOMPARE(in.disks[1].sx, -0.4f);  // half as fast: half as long
+    QCOMPARE(in.disks[2].sx, 0.f);    // at rest: no stick
+    QCOMPARE(in.disks[2].r, 1.5f);
+    QCOMPARE(in.disks[2].z, 7.f);
+  }
+  void clusterMembersAreBold() {
+    const auto in = frameToInstances(threeDisks(), ViewStyle{});
+    QCOMPARE(in.disks[0].outline, kThinOutline);
+    QCOMPARE(in.disks[1].outline, kBoldOutline);
+    QCOMPARE(in.disks[0].fill, kPlainFill);
+    QCOMPARE(in.disks[1].fill, kClusterFill);  // plain mode: the paper's filled dark members
+    QVERIFY(stickColor(in.disks[1].fill) != stickColor(in.disks[0].fill));  // stick visible on both
+    ViewStyle s;
+    s.boldClusters = false;
+    const auto flat = frameToInstances(threeDisks(), s);
+    QCOMPARE(flat.disks[1].outline, kThinOutline);
+    QCOMPARE(flat.disks[1].fill, kPlainFill);
+  }
+  void sticksCanBeHidden() {
+    ViewStyle s;
+    s.sticks = false;
+    const auto in = frameToInstances(threeDisks(), s);
+    for (const auto& d : in.disks) QVERIFY(d.sx == 0.f && d.sz == 0.f);
+  }
+  void colourModes() {
+    ViewStyle s;
+    s.mode = ColorMode::Speed;
+    auto in = frameToInstances(threeDisks(), s);
+    QCOMPARE(in.disks[0].fill, mapColor(ColorMap::Viridis, 1.0));
+    QCOMPARE(in.disks[1].fill, mapColor(ColorMap::Viridis, 0.4));
+    QCOMPARE(in.disks[2].fill, mapColor(ColorMap::Viridis, 0.0));
+    QCOMPARE(in.bar.hi, 5.0);
+    QVERIFY(!in.bar.label.empty());
+    QCOMPARE(in.disks[1].outline, kBoldOutline);  // boldness kept in colour modes: never colour alone
+    s.mode = ColorMode::Spin;
+    s.map = ColorMap::Cividis;
+    in = frameToInstances(threeDisks(), s);
+    QCOMPARE(in.bar.lo, -2.0);
+    QCOMPARE(in.bar.hi, 2.0);
+    QCOMPARE(in.disks[1].fill, mapColor(ColorMap::Cividis, 0.0));  // omega = -2 = -max
+    QCOMPARE(in.disks[2].fill, mapColor(ColorMap::Cividis, 0.5));
+    s.mode = ColorMode::Cluster;
+    in = frameToInstances(threeDisks(), s);
+    QCOMPARE(in.disks[1].fill, categoryColor(0));
+    QCOMPARE(in.disks[2].fill, categoryColor(0));
+    QVERIFY(in.disks[0].fill != categoryColor(0));
+    QVERIFY(in.bar.categorical);
+    s.mode = ColorMode::Plain;
+    QVERIFY(frameToInstances(threeDisks(), s).bar.label.empty());
+  }
+  void bedIsDistinct() {
+    const auto bed = bedToInstances(threeDisks());
+    QCOMPARE(bed.size(), std::size_t(4));
+    for (const auto& d : bed) {
+      QCOMPARE(d.fill, kBedFill);
+      QVERIFY(d.sx == 0.f && d.sz == 0.f);
+    }
+    QVERIFY(kBedFill != kPlainFill && kBedFill != kClusterFill);
+  }
+  void emptyFrame() {
+    gran::Frame f;
+    const auto in = frameToInstances(f, ViewStyle{});
+    QVERIFY(in.disks.empty());
+    QCOMPARE(in.maxSpeed, 0.0);
+  }
+  void realFrameFromEngine() {
+    gran::Simulation sim(gran::preset("smoke"));
+    sim.step(50);
+    gran::Frame f;
+    gran::fillFrame(sim, f);
+    const auto in = frameToInstances(f, ViewStyle{});
+    QCOMPARE(int(in.disks.size()), sim.mobileCount());
+    QCOMPARE(bedToInstances(f).size(), sim.fixedDisks().size());
+    float longest = 0;
+    for (const auto& d : in.disks) longest = std::max(longest, std::hypot(d.sx, d.sz));
+    QVERIFY(std::abs(longest - 1.f) < 1e-5f);
+  }
+  void colourMapsAreOrderedAndSafe() {
+    QCOMPARE(mapColor(ColorMap::Viridis, 0), rgba(0x44, 0x01, 0x54));
+    QCOMPARE(mapColor(ColorMap::Viridis, 1), rgba(0xfd, 0xe7, 0x25));
+    QCOMPARE(mapColor(ColorMap::Viridis, std::nan("")), mapColor(ColorMap::Viridis, 0));
+    double last = -1;  // perceptually ordered: luminance rises monotonically
+    for (int i = 0; i <= 20; ++i) {
+      const double l = luminance(mapColor(ColorMap::Cividis, i / 20.0));
+      QVERIFY(l > last);
+      last = l;
+    }
+  }
+  void viewTransformRoundTrip() {
+    const QSizeF size(800, 600);
+    ViewTransform t;
+    t.cx = 50;
+    t.cz = 10;
+    t.scale = 4;
+    t.tilt = 0.35;
+    const QPointF p = t.toScreen(60, 20, size);
+    const QPointF w = t.toWorld(p, size);
+    QVERIFY(std::abs(w.x() - 60) < 1e-9 && std::abs(w.y() - 20) < 1e-9);
+    QCOMPARE(t.toScreen(50, 10, size), QPointF(400, 300));
+    // The GL matrix agrees with toScreen.
+    const QVector4D c = t.clipMatrix(size) * QVector4D(60, 20, 0, 1);
+    QVERIFY(std::abs((c.x() + 1) / 2 * 800 - p.x()) < 1e-3);
+    QVERIFY(std::abs((1 - c.y()) / 2 * 600 - p.y()) < 1e-3);
+    // Tilted: down-slope (-x) points down on screen, so gravity points straight down.
+    const double g[2] = {-std::sin(0.35), -std::cos(0.35)};
+    const QPointF d = t.toScreen(50 + g[0], 10 + g[1], size) - QPointF(400, 300);
+    QVERIFY(std::abs(d.x()) < 1e-9 && d.y() > 0);
+    // Fit keeps the whole rectangle inside.
+    const auto f = ViewTransform::fit(QRectF(0, 0, 1000, 300), size, 0.35);
+    for (QPointF q : {QPointF(0, 0), QPointF(1000, 0), QPointF(0, 300), QPointF(1000, 300)}) {
+      const QPointF s = f.toScreen(q.x(), q.y(), size);
+      QVERIFY(s.x() >= 0 && s.x() <= 800 && s.y() >= 0 && s.y() <= 600);
+    }
+  }
+  void energySeriesDecimatesEvenly() {
+    EnergySeries e(10, 16);
+    for (std::int64_t s = 0; s <= 1000; ++s)
+      if (e.due(s)) e.add({s, s * 1e-3, 1, 0, 0, 0, 0, 0, 0, 0});
+    QVERIFY(e.samples().size() < 16);
+    QCOMPARE(e.samples().front().step, std::int64_t(0));
+    QVERIFY(e.samples().back().step >= 1000 - e.interval());
+    for (std::size_t i = 1; i < e.samples().size(); ++i)
+      QCOMPARE(e.samples()[i].step - e.samples()[i - 1].step, e.interval());
+  }
+  void profileWindowAveragesTheLastWindow() {
+    gran::Simulation sim(gran::preset("smoke"));
+    ProfileWindow w;
+    w.configure(200, 20, sim.params().radius);
+    QVERIFY(w.sample(sim));
+    QCOMPARE(w.current().samples, 1);
+    for (int k = 0; k < 30; ++k) {
+      sim.step(20);
+      w.sample(sim);
+    }
+    const auto p = w.current();  // a complete window: 200 steps / 20 per sample
+    QCOMPARE(p.samples, 10);
+    QVERIFY(!p.h.empty());
+    QVERIFY(p.tEnd - p.tStart > 0);
+    QVERIFY(p.tEnd <= sim.time() + 1e-12);
+  }
+};
+
+QTEST_APPLESS_MAIN(FrameToInstancesTest)
+#include "frame_to_instances_test.moc"

@@ -1,0 +1,140 @@
+// SPDX-License-Identifier: MIT
+// End to end, in-process, with GL (needs a display: CI runs it under xvfb-run; it never skips). Launches the
+// main window, runs steps, turns the angle and the roughness, exports PNG, SVG and CSV and checks the files.
+#include <QFile>
+#include <QImage>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cmath>
+
+#include "ui/charts_panel.hpp"
+#include "ui/control_panel.hpp"
+#include "ui/main_window.hpp"
+#include "ui/sim_controller.hpp"
+#include "ui/viewport_widget.hpp"
+
+using namespace ui;
+
+namespace {
+
+int dataRows(const QString& path) {
+  QFile f(path);
+  if (!f.open(QIODevice::ReadOnly)) return -1;
+  int rows = 0;
+  bool header = false;
+  for (const QByteArray& line : f.readAll().split('\n')) {
+    if (line.isEmpty() || line.startsWith('#')) continue;
+    if (!header) header = true;
+    else ++rows;
+  }
+  return rows;
+}
+
+int countNonBackground(const QImage& img, QColor bg) {
+  int n = 0;
+  for (int y = 0; y < img.height(); y += 3)
+    for (int x = 0; x < img.width(); x += 3)
+      if (img.pixelColor(x, y).rgb() != bg.rgb()) ++n;
+  return n;
+}
+
+}  // namespace
+
+class MainWindowTest : public QObject {
+  Q_OBJECT
+private slots:
+  void initTestCase() {
+    QCoreApplication::setOrganizationName("chute-tests");  // never touch the user's settings
+    QCoreApplication::setApplicationName("main_window_test");
+  }
+
+  void endToEnd() {
+    AppOptions o;
+    o.preset = "smoke";
+    MainWindow w(o);
+    w.resize(1400, 900);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    SimController* c = w.controller();
+    ViewportWidget* v = w.viewport();
+
+    // Runs, and the view shows frames drawn by GL.
+    QTRY_VERIFY_WITH_TIMEOUT(v->shownFrame() && v->shownFrame()->step > 500, 30000);
+    QVERIFY2(v->glReady(), "the GL shaders did not build");
+    const QImage fb = v->grabFramebuffer();
+    QVERIFY(fb.width() > 100);
+    QVERIFY2(countNonBackground(fb, v->sceneOptions().background) > 200, "the GL view drew nothing");
+    QTRY_VERIFY_WITH_TIMEOUT(w.charts()->energyPoints() > 2, 20000);
+    QTRY_VERIFY_WITH_TIMEOUT(w.charts()->profilePoints() > 2, 20000);
+
+    // Angle and roughness, live: gravity turns and the bed is rebuilt while the run continues.
+    const std::int64_t bed0 = v->shownFrame()->bedVersion;
+    const double r0 = c->side()->params.bed.roughness;
+    w.controls()->setAngleDeg(27.5);
+    w.controls()->setRoughness(r0 > 0.5 ? 0.0 : 1.0);
+    QTRY_VERIFY_WITH_TIMEOUT(std::abs(v->shownFrame()->angle - 27.5 * M_PI / 180) < 1e-9, 20000);
+    QTRY_VERIFY_WITH_TIMEOUT(v->shownFrame()->bedVersion > bed0, 20000);
+    QVERIFY(c->isRunning());
+    const std::int64_t s1 = v->shownFrame()->step;
+    QTRY_VERIFY_WITH_TIMEOUT(v->shownFrame()->step > s1, 20000);
+
+    // Tilted view and colour modes draw too.
+    w.setColorMode(ColorMode::Speed);
+    v->setTilted(true);
+    QTest::qWait(200);
+    QVERIFY(countNonBackground(v->grabFramebuffer(), v->sceneOptions().background) > 200);
+
+    // Pause; exports of one instant.
+    c->pause();
+    QTRY_VERIFY(!c->isRunning());
+    QTemporaryDir dir;
+    const QString png = dir.filePath("snap.png"), svg = dir.filePath("snap.svg");
+    const QString prof = dir.filePath("profile.csv"), en = dir.filePath("energy.csv");
+    const QSize big(2600, 1500);  // beyond the window's size
+    QCOMPARE(w.exporter().snapshotPng(png, big), QString());
+    QCOMPARE(w.exporter().snapshotSvg(svg), QString());
+    QCOMPARE(w.exporter().profileCsv(prof), QString());
+    QCOMPARE(w.exporter().energyCsv(en), QString());
+    QCOMPARE(w.exporter().chart(0, dir.filePath("energy_chart.svg"), true), QString());
+    QCOMPARE(w.exporter().chart(2, dir.filePath("velocity_chart.png"), false), QString());
+
+    QImage img(png);
+    QCOMPARE(img.size(), big);
+    QVERIFY(countNonBackground(img, v->sceneOptions().background) > 2000);
+    QVERIFY(img.text("chute:program").startsWith("chute "));
+
+    QFile s(svg);
+    QVERIFY(s.open(QIODevice::ReadOnly));
+    const QByteArray text = s.readAll();
+    const auto frame = c->latestFrame();
+    QCOMPARE(int(text.count("<circle class=\"disk")), int(frame->x.size()));
+    QCOMPARE(int(frame->x.size()), c->side()->params.n);
+    QVERIFY(text.contains("<metadata>"));
+
+    QCOMPARE(dataRows(prof), int(frame->profile.h.size()));
+    QVERIFY(dataRows(prof) > 3);
+    QCOMPARE(dataRows(en), int(c->side()->energy.size()));
+    QVERIFY(QImage(dir.filePath("velocity_chart.png")).width() > 100);
+    QFile chartSvg(dir.filePath("energy_chart.svg"));
+    QVERIFY(chartSvg.open(QIODevice::ReadOnly) && chartSvg.readAll().contains("<svg"));
+
+    // An export that cannot be written reports why and leaves the old file alone.
+    const QString err = w.exporter().snapshotSvg(dir.filePath("missing/dir/x.svg"));
+    QVERIFY(!err.isEmpty());
+
+    // Scenario round trip and checkpoint.
+    const QString scen = dir.filePath("s.json"), chk = dir.filePath("c.chk");
+    QCOMPARE(w.exporter().saveScenario(scen), QString());
+    QCOMPARE(w.exporter().saveCheckpoint(chk), QString());
+    const std::int64_t savedStep = c->latestFrame()->step;
+    QCOMPARE(w.openCheckpoint(chk), QString());
+    QTRY_VERIFY_WITH_TIMEOUT(c->latestFrame()->step == savedStep && !c->isRunning(), 20000);
+    QCOMPARE(w.openScenario(scen), QString());
+    QTRY_VERIFY_WITH_TIMEOUT(c->latestFrame()->step < savedStep, 20000);
+    QVERIFY(!w.openScenario(dir.filePath("nope.json")).isEmpty());
+  }
+};
+
+QTEST_MAIN(MainWindowTest)
+#include "main_window_test.moc"

@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: MIT
+#include "ui/app_options.hpp"
+
+#include <QCommandLineParser>
+#include <QFileInfo>
+
+#include <cstdio>
+
+#include "gran/presets.hpp"
+
+namespace ui {
+
+std::optional<AppOptions> parseAppOptions(const QStringList& args, int* exitCode) {
+  QCommandLineParser p;
+  p.setApplicationDescription("Granular disks flowing down an inclined chute (after T. Poeschel 1993).");
+  p.addHelpOption();
+  p.addVersionOption();
+  QString names;
+  for (const auto& i : gran::presets()) names += (names.isEmpty() ? "" : ", ") + QString::fromStdString(i.name);
+  QCommandLineOption preset("preset", "Start from preset NAME (" + names + "). Default: demo.", "NAME");
+  QCommandLineOption scenario("scenario", "Start from a scenario JSON file.", "FILE");
+  QCommandLineOption checkpoint("checkpoint", "Continue from a checkpoint file.", "FILE");
+  QCommandLineOption seed("seed", "Override the scenario's seed.", "N");
+  QCommandLineOption steps("steps", "With --screenshot: run N steps first.", "N");
+  QCommandLineOption shot("screenshot", "Save a PNG of the main window (after --steps) and exit.", "FILE");
+  QCommandLineOption theme("theme", "Colour theme: light or dark.", "THEME");
+  QCommandLineOption color("color", "Colour mode: plain, speed, cluster or spin.", "MODE");
+  QCommandLineOption tilted("tilted", "Draw the chute tilted by its angle.");
+  QCommandLineOption paused("paused", "Start paused.");
+  QCommandLineOption size("size", "Window size WIDTHxHEIGHT (e.g. 1400x900).", "WxH");
+  p.addOptions({preset, scenario, checkpoint, seed, steps, shot, theme, color, tilted, paused, size});
+  p.addPositionalArgument("scenario.json", "Scenario file to open (same as --scenario).", "[scenario.json]");
+  auto fail = [&](const QString& msg) -> std::optional<AppOptions> {
+    std::fprintf(stderr, "chute-gui: %s\n", qPrintable(msg));
+    *exitCode = 2;
+    return std::nullopt;
+  };
+  if (!p.parse(args)) return fail(p.errorText());
+  if (p.isSet("help")) {
+    std::printf("%s", qPrintable(p.helpText()));
+    *exitCode = 0;
+    return std::nullopt;
+  }
+  if (p.isSet("version")) {
+    std::printf("chute-gui %s\n", GRAN_VERSION);
+    *exitCode = 0;
+    return std::nullopt;
+  }
+  AppOptions o;
+  if (p.isSet(preset)) {
+    o.preset = p.value(preset);
+    try {
+      gran::preset(o.preset.toStdString());
+    } catch (const std::exception& e) {
+      return fail(e.what());
+    }
+  }
+  if (p.isSet(scenario)) o.scenario = p.value(scenario);
+  if (!p.positionalArguments().isEmpty()) o.scenario = p.positionalArguments().first();
+  if (p.isSet(checkpoint)) o.checkpoint = p.value(checkpoint);
+  for (const QString& f : {o.scenario, o.checkpoint})
+    if (!f.isEmpty() && !QFileInfo(f).isReadable()) return fail("cannot read '" + f + "'");
+  bool ok = true;
+  if (p.isSet(seed)) {
+    o.seed = p.value(seed).toULongLong(&ok);
+    if (!ok) return fail("--seed expects a non-negative integer");
+  }
+  if (p.isSet(steps)) {
+    o.steps = p.value(steps).toLongLong(&ok);
+    if (!ok || o.steps < 0) return fail("--steps expects a non-negative integer");
+  }
+  o.screenshot = p.value(shot);
+  if (p.isSet(steps) && o.screenshot.isEmpty()) return fail("--steps is only used with --screenshot FILE");
+  o.theme = p.value(theme);
+  if (!o.theme.isEmpty() && o.theme != "light" && o.theme != "dark") return fail("--theme must be light or dark");
+  o.color = p.value(color);
+  if (!o.color.isEmpty() && !QStringList{"plain", "speed", "cluster", "spin"}.contains(o.color))
+    return fail("--color must be plain, speed, cluster or spin");
+  o.tilted = p.isSet(tilted);
+  o.paused = p.isSet(paused);
+  if (p.isSet(size)) {
+    const QStringList wh = p.value(size).split('x');
+    const int w = wh.size() == 2 ? wh[0].toInt() : 0, h = wh.size() == 2 ? wh[1].toInt() : 0;
+    if (w < 200 || h < 150) return fail("--size expects WIDTHxHEIGHT, at least 200x150");
+    o.size = QSize(w, h);
+  }
+  return o;
+}
+
+}  // namespace ui

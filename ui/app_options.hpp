@@ -1,0 +1,33 @@
+// SPDX-License-Identifier: MIT
+// Command-line options of chute-gui (QCommandLineParser): what to load, and the scripted screenshot mode
+// used by tests and docs (--steps N --screenshot FILE: run N steps, save the main window, exit 0).
+#pragma once
+
+#include <QSize>
+#include <QString>
+#include <QStringList>
+
+#include <cstdint>
+#include <optional>
+
+namespace ui {
+
+struct AppOptions {
+  QString preset = "demo";  ///< default scenario on launch: the demo preset, running
+  QString scenario;         ///< scenario JSON file (wins over preset)
+  QString checkpoint;       ///< checkpoint file (wins over both)
+  std::optional<std::uint64_t> seed;
+  std::int64_t steps = -1;  ///< with screenshot: steps to run first
+  QString screenshot;       ///< save a PNG of the main window and exit
+  QString theme;            ///< "light" / "dark" (empty: remembered choice)
+  QString color;            ///< colour mode: plain, speed, cluster, spin
+  bool tilted = false;
+  bool paused = false;
+  QSize size;               ///< window size for screenshots
+};
+
+/// Parses argv (after QApplication exists). On --help/--version or an error prints and returns nullopt with
+/// exitCode set (0 for help/version, 2 for errors).
+std::optional<AppOptions> parseAppOptions(const QStringList& args, int* exitCode);
+
+}  // namespace ui

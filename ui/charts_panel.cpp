@@ -1,0 +1,138 @@
+// SPDX-License-Identifier: MIT
+#include "ui/charts_panel.hpp"
+
+#include <QChart>
+#include <QChartView>
+#include <QGridLayout>
+#include <QLineSeries>
+#include <QValueAxis>
+
+#include <algorithm>
+#include <cmath>
+
+#include "ui/sim_controller.hpp"
+
+namespace ui {
+
+ChartsPanel::ChartsPanel(SimController* c, QWidget* parent) : QWidget(parent), m_controller(c) {
+  auto* grid = new QGridLayout(this);
+  grid->setContentsMargins(2, 2, 2, 2);
+  grid->setSpacing(2);
+  m_energy = makeChart("Kinetic energy (paper Figs. 3, 12, 17)", "t [s]", "E [J]",
+                       {"E_tr (translational)", "E_rot (rotational)"});
+  m_density = makeChart("Density (Figs. 5, 9, 14)", "h [m] (from the bed-centre line)", "area fraction [-]",
+                        {"density"});
+  m_velocity = makeChart("Mean horizontal velocity (Figs. 6, 10, 15)", "h [m]",
+                         "\xe2\x9f\xa8v_x\xe2\x9f\xa9 [m/s] (negative = down-slope)", {"mean v_x"});
+  m_cluster = makeChart("Cluster density (Figs. 7, 11, 16)", "h [m]", "c(h) = in clusters / all [-]",
+                        {"cluster density"});
+  m_plots = {{"energy", nullptr}, {"density", nullptr}, {"velocity", nullptr}, {"clusters", nullptr}};
+  Chart* charts[] = {&m_energy, &m_density, &m_velocity, &m_cluster};
+  for (int i = 0; i < 4; ++i) {
+    auto* v = new QChartView(charts[i]->chart, this);
+    v->setRenderHint(QPainter::Antialiasing);
+    v->setMinimumSize(260, 180);
+    v->setAccessibleName(charts[i]->chart->title());
+    m_plots[i].view = v;
+    grid->addWidget(v, i / 2, i % 2);
+  }
+  connect(&m_timer, &QTimer::timeout, this, &ChartsPanel::refresh);
+  m_timer.start(100);  // ~10 Hz: charts never need more, and the sim thread is not involved
+}
+
+ChartsPanel::Chart ChartsPanel::makeChart(const QString& title, const QString& xTitle, const QString& yTitle,
+                                          const QStringList& names) {
+  Chart c;
+  c.chart = new QChart;
+  c.chart->setTitle(title);
+  c.chart->setMargins(QMargins(4, 4, 4, 4));
+  c.chart->setAnimationOptions(QChart::NoAnimation);
+  c.x = new QValueAxis;
+  c.y = new QValueAxis;
+  c.x->setTitleText(xTitle);
+  c.y->setTitleText(yTitle);
+  c.chart->addAxis(c.x, Qt::AlignBottom);
+  c.chart->addAxis(c.y, Qt::AlignLeft);
+  for (const auto& n : names) {
+    auto* s = new QLineSeries;
+    s->setName(n);
+    c.chart->addSeries(s);
+    s->attachAxis(c.x);
+    s->attachAxis(c.y);
+    QPen pen = s->pen();
+    pen.setWidthF(2.0);
+    s->setPen(pen);
+    c.series.push_back(s);
+  }
+  c.chart->legend()->setVisible(names.size() > 1);
+  c.chart->legend()->setAlignment(Qt::AlignTop);
+  return c;
+}
+
+void ChartsPanel::setDark(bool dark) {
+  for (Chart* c : {&m_energy, &m_density, &m_velocity, &m_cluster}) {
+    c->chart->setTheme(dark ? QChart::ChartThemeDark : QChart::ChartThemeLight);
+    for (auto* s : c->series) {
+      QPen pen = s->pen();
+      pen.setWidthF(2.0);
+      s->setPen(pen);
+    }
+  }
+}
+
+void ChartsPanel::fitAxes(Chart& c, bool includeZeroY) {
+  double x0 = INFINITY, x1 = -INFINITY, y0 = includeZeroY ? 0 : INFINITY, y1 = includeZeroY ? 0 : -INFINITY;
+  for (auto* s : c.series) {
+    for (const QPointF& p : s->points()) {
+      x0 = std::min(x0, p.x());
+      x1 = std::max(x1, p.x());
+      y0 = std::min(y0, p.y());
+      y1 = std::max(y1, p.y());
+    }
+  }
+  if (!(x1 >= x0) || !(y1 >= y0)) return;
+  if (x1 - x0 < 1e-12) x1 = x0 + 1;
+  const double pad = (y1 - y0) * 0.05 + 1e-12;
+  c.x->setRange(x0, x1);
+  c.y->setRange(y0 - (y0 < 0 ? pad : 0), y1 + (y1 > 0 ? pad : 0));
+}
+
+void ChartsPanel::refresh() {
+  if (!isVisible() && !m_plots.empty() && m_lastSidePtr) return;  // hidden: nothing to draw
+  if (auto side = m_controller->side(); side && side.get() != m_lastSidePtr) {
+    m_lastSidePtr = side.get();
+    QList<QPointF> tr, rot;
+    tr.reserve(qsizetype(side->energy.size()));
+    rot.reserve(qsizetype(side->energy.size()));
+    for (const auto& e : side->energy) {
+      tr.append({e.time, e.translational});
+      rot.append({e.time, e.rotational});
+    }
+    m_energy.series[0]->replace(tr);
+    m_energy.series[1]->replace(rot);
+    fitAxes(m_energy, true);
+  }
+  auto f = m_controller->latestFrame();
+  if (!f || f->serial == m_lastProfileSerial) return;
+  m_lastProfileSerial = f->serial;
+  const auto& p = f->profile;
+  auto fill = [&](Chart& c, const std::vector<double>& v, bool zero) {
+    QList<QPointF> pts;
+    for (std::size_t i = 0; i < p.h.size() && i < v.size(); ++i)
+      if (std::isfinite(v[i])) pts.append({p.h[i], v[i]});  // empty bins (NaN) are left out
+    c.series[0]->replace(pts);
+    fitAxes(c, zero);
+  };
+  fill(m_density, p.density, true);
+  fill(m_velocity, p.vx, true);
+  fill(m_cluster, p.cluster, true);
+  m_density.chart->setTitle(QString("Density, %1 snapshots over t = %2\xe2\x80\x93%3 s")
+                                .arg(p.samples)
+                                .arg(p.tStart, 0, 'f', 2)
+                                .arg(p.tEnd, 0, 'f', 2));
+}
+
+int ChartsPanel::energyPoints() const { return int(m_energy.series[0]->count()); }
+int ChartsPanel::profilePoints() const { return int(m_density.series[0]->count()); }
+
+}  // namespace ui

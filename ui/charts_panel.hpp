@@ -1,0 +1,57 @@
+// SPDX-License-Identifier: MIT
+// Live plots (Qt Charts): E_tr and E_rot against time (the paper's energy figures) and the height profiles
+// against h: density, mean v_x, cluster density (the paper's profile figures). Sampled from the controller
+// at ~10 Hz with QXYSeries::replace() (one bulk update per series, never append per point).
+#pragma once
+
+#include <QTimer>
+#include <QWidget>
+
+#include <cstdint>
+#include <vector>
+
+class QChart;
+class QChartView;
+class QLineSeries;
+class QValueAxis;
+
+namespace ui {
+
+class SimController;
+
+class ChartsPanel : public QWidget {
+  Q_OBJECT
+public:
+  explicit ChartsPanel(SimController* c, QWidget* parent = nullptr);
+
+  struct Plot {
+    QString name;  ///< file-name friendly: energy, density, velocity, clusters
+    QChartView* view;
+  };
+  const std::vector<Plot>& plots() const { return m_plots; }
+  void setDark(bool dark);
+  /// Refreshes now (also done by the 10 Hz timer); public for tests and exports.
+  void refresh();
+  /// Points currently in the series (for tests).
+  int energyPoints() const;
+  int profilePoints() const;
+
+private:
+  struct Chart {
+    QChart* chart = nullptr;
+    QValueAxis* x = nullptr;
+    QValueAxis* y = nullptr;
+    std::vector<QLineSeries*> series;
+  };
+  Chart makeChart(const QString& title, const QString& xTitle, const QString& yTitle, const QStringList& names);
+  static void fitAxes(Chart& c, bool includeZeroY);
+
+  SimController* m_controller;
+  QTimer m_timer;
+  Chart m_energy, m_density, m_velocity, m_cluster;
+  std::vector<Plot> m_plots;
+  std::uint64_t m_lastSide = 0, m_lastProfileSerial = 0;
+  const void* m_lastSidePtr = nullptr;
+};
+
+}  // namespace ui

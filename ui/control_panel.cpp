@@ -1,0 +1,371 @@
+// SPDX-License-Identifier: MIT
+#include "ui/control_panel.hpp"
+
+#include <QAction>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QLocale>
+#include <QPushButton>
+#include <QRadioButton>
+#include <QSlider>
+#include <QSpinBox>
+#include <QTimer>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+
+#include "ui/sim_controller.hpp"
+
+namespace ui {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+QString g(double v) { return QLocale::c().toString(v, 'g', 10); }
+
+// Numbers are read in the C locale whatever the desktop's: "0.5" must mean the same everywhere.
+bool readDouble(const QLineEdit* e, double& out) {
+  bool ok = false;
+  out = QLocale::c().toDouble(e->text().trimmed(), &ok);
+  return ok;
+}
+
+}  // namespace
+
+ControlPanel::ControlPanel(SimController* c, const RunActions& actions, QWidget* parent)
+    : QWidget(parent), m_controller(c) {
+  auto* v = new QVBoxLayout(this);
+  v->setContentsMargins(4, 4, 4, 4);
+  buildRun(actions);
+  buildChute();
+  buildParams();
+  v->addWidget(m_runBox);
+  v->addWidget(m_chuteBox);
+  v->addWidget(m_paramBox);
+  v->addStretch(1);
+}
+
+void ControlPanel::buildRun(const RunActions& a) {
+  auto* box = new QGroupBox("Run", this);
+  auto* v = new QVBoxLayout(box);
+  auto* row = new QHBoxLayout;
+  for (QAction* act : {a.playPause, a.step, a.stepN, a.reset}) {
+    auto* b = new QToolButton(box);
+    b->setDefaultAction(act);
+    b->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    b->setAccessibleName(act->text().remove('&'));
+    row->addWidget(b);
+  }
+  v->addLayout(row);
+  auto* form = new QFormLayout;
+  m_stepN = new QSpinBox(box);
+  m_stepN->setRange(1, 100000000);
+  m_stepN->setValue(1000);
+  m_stepN->setToolTip("Steps run by \"N steps\" (Shift+Right)");
+  form->addRow("N steps:", m_stepN);
+  m_speedMode = new QComboBox(box);
+  m_speedMode->addItem("As fast as possible");
+  m_speedMode->addItem("Multiple of real time");
+  m_speedFactor = new QDoubleSpinBox(box);
+  m_speedFactor->setRange(0.01, 10000);
+  m_speedFactor->setDecimals(2);
+  m_speedFactor->setValue(1.0);
+  m_speedFactor->setSuffix(" \xc3\x97 real time");
+  m_speedFactor->setEnabled(false);
+  m_speedFactor->setToolTip("Simulated seconds per wall-clock second (+/- change it)");
+  form->addRow("Speed:", m_speedMode);
+  form->addRow("", m_speedFactor);
+  v->addLayout(form);
+  connect(m_speedMode, &QComboBox::currentIndexChanged, this, [this](int i) {
+    m_speedFactor->setEnabled(i == 1);
+    sendSpeed();
+  });
+  connect(m_speedFactor, &QDoubleSpinBox::valueChanged, this, [this] { sendSpeed(); });
+  m_runBox = box;
+}
+
+void ControlPanel::sendSpeed() {
+  m_controller->setSpeed(m_speedMode->currentIndex() == 1 ? SpeedMode::RealTime : SpeedMode::Fastest,
+                         m_speedFactor->value());
+}
+
+QString ControlPanel::changeSpeed(int direction) {
+  const bool fastest = m_speedMode->currentIndex() == 0;
+  double f = m_speedFactor->value();
+  if (direction > 0) {
+    if (!fastest) {
+      if (f * 2 > 1000) m_speedMode->setCurrentIndex(0);
+      else m_speedFactor->setValue(f * 2);
+    }
+  } else {
+    if (fastest) {
+      m_speedFactor->setValue(1.0);
+      m_speedMode->setCurrentIndex(1);
+    } else {
+      m_speedFactor->setValue(std::max(0.01, f / 2));
+    }
+  }
+  return m_speedMode->currentIndex() == 0 ? QString("Speed: as fast as possible")
+                                          : QString("Speed: %1 \xc3\x97 real time").arg(m_speedFactor->value());
+}
+
+std::int64_t ControlPanel::stepsPerClick() const { return m_stepN->value(); }
+
+void ControlPanel::buildChute() {
+  auto* box = new QGroupBox("Chute (live)", this);
+  auto* form = new QFormLayout(box);
+  m_angleSlider = new QSlider(Qt::Horizontal, box);
+  m_angleSlider->setRange(0, 450);
+  m_angleSlider->setPageStep(10);
+  m_angleSlider->setAccessibleName("Chute angle");
+  m_angleSpin = new QDoubleSpinBox(box);
+  m_angleSpin->setRange(0, 45);
+  m_angleSpin->setDecimals(1);
+  m_angleSpin->setSingleStep(0.5);
+  m_angleSpin->setSuffix(" \xc2\xb0");
+  m_angleSpin->setToolTip("Chute inclination: gravity turns, the run continues");
+  auto* angleRow = new QHBoxLayout;
+  angleRow->addWidget(m_angleSlider, 1);
+  angleRow->addWidget(m_angleSpin);
+  form->addRow("Angle:", angleRow);
+  connect(m_angleSlider, &QSlider::valueChanged, this, [this](int t) {
+    if (m_syncing) return;
+    setAngleDeg(t / 10.0);
+  });
+  connect(m_angleSpin, &QDoubleSpinBox::valueChanged, this, [this](double d) {
+    if (m_syncing) return;
+    setAngleDeg(d);
+  });
+
+  m_smooth = new QRadioButton("Smooth", box);
+  m_rough = new QRadioButton("Rough", box);
+  m_custom = new QRadioButton("Between", box);
+  m_smooth->setToolTip("Touching bed disks (roughness 0, paper Fig. 2 left)");
+  m_rough->setToolTip("The paper's random rough bed (roughness 1, Fig. 2 right)");
+  m_custom->setToolTip("Any roughness in between (slider)");
+  auto* radios = new QHBoxLayout;
+  radios->addWidget(m_smooth);
+  radios->addWidget(m_rough);
+  radios->addWidget(m_custom);
+  form->addRow("Bed:", radios);
+  m_roughSlider = new QSlider(Qt::Horizontal, box);
+  m_roughSlider->setRange(0, 100);
+  m_roughSlider->setAccessibleName("Bed roughness");
+  m_roughSpin = new QDoubleSpinBox(box);
+  m_roughSpin->setRange(0, 1);
+  m_roughSpin->setDecimals(2);
+  m_roughSpin->setSingleStep(0.05);
+  m_roughSpin->setToolTip("Bed roughness r in [0, 1]; a change rebuilds the bed, overlapping grains are lifted");
+  auto* roughRow = new QHBoxLayout;
+  roughRow->addWidget(m_roughSlider, 1);
+  roughRow->addWidget(m_roughSpin);
+  form->addRow("Roughness:", roughRow);
+  // Rebuilding the bed is not free: wait until the slider rests for a moment.
+  m_roughDebounce = new QTimer(this);
+  m_roughDebounce->setSingleShot(true);
+  m_roughDebounce->setInterval(150);
+  connect(m_roughDebounce, &QTimer::timeout, this, [this] { m_controller->setRoughness(m_roughSpin->value()); });
+  connect(m_roughSlider, &QSlider::valueChanged, this, [this](int t) {
+    if (!m_syncing) setRoughness(t / 100.0);
+  });
+  connect(m_roughSpin, &QDoubleSpinBox::valueChanged, this, [this](double r) {
+    if (!m_syncing) setRoughness(r);
+  });
+  connect(m_smooth, &QRadioButton::clicked, this, [this] { setRoughness(0.0); });
+  connect(m_rough, &QRadioButton::clicked, this, [this] { setRoughness(1.0); });
+  connect(m_custom, &QRadioButton::clicked, this, [this] {
+    if (m_roughSpin->value() == 0.0 || m_roughSpin->value() == 1.0) setRoughness(0.5);
+  });
+  m_chuteBox = box;
+}
+
+void ControlPanel::setAngleDeg(double deg) {
+  deg = std::clamp(deg, 0.0, 45.0);
+  m_syncing = true;
+  m_angleSlider->setValue(int(std::lround(deg * 10)));
+  m_angleSpin->setValue(deg);
+  m_syncing = false;
+  m_controller->setAngle(deg * kDeg);
+}
+
+void ControlPanel::setRoughness(double r) {
+  r = std::clamp(r, 0.0, 1.0);
+  m_syncing = true;
+  m_roughSlider->setValue(int(std::lround(r * 100)));
+  m_roughSpin->setValue(r);
+  (r == 0.0 ? m_smooth : r == 1.0 ? m_rough : m_custom)->setChecked(true);
+  m_syncing = false;
+  m_roughDebounce->start();
+}
+
+QLineEdit* ControlPanel::addField(QFormLayout* form, const QString& label, const QString& unit, const QString& tip) {
+  auto* e = new QLineEdit(m_paramBox);
+  e->setToolTip(tip);
+  e->setAccessibleName(label);
+  auto* row = new QHBoxLayout;
+  row->addWidget(e, 1);
+  if (!unit.isEmpty()) row->addWidget(new QLabel(unit, m_paramBox));
+  form->addRow(label + ":", row);
+  connect(e, &QLineEdit::textEdited, this, &ControlPanel::validateForm);
+  return e;
+}
+
+void ControlPanel::buildParams() {
+  m_paramBox = new QGroupBox("Parameters", this);
+  auto* v = new QVBoxLayout(m_paramBox);
+  auto* form = new QFormLayout;
+  m_n = new QSpinBox(m_paramBox);
+  m_n->setRange(1, 1000000);
+  m_n->setToolTip("Number of mobile disks (needs Apply & reset)");
+  m_n->setAccessibleName("N");
+  form->addRow("N:", m_n);
+  connect(m_n, &QSpinBox::valueChanged, this, &ControlPanel::validateForm);
+  m_radius = addField(form, "R", "m", "Particle radius (needs Apply & reset)");
+  m_kN = addField(form, "k_N", "N/m^1.5", "Hertz stiffness, F = k_N xi^1.5 (live)");
+  m_gammaN = addField(form, "gamma_N", "1/s", "Normal damping rate (live)");
+  m_gammaS = addField(form, "gamma_S", "1/s", "Shear damping rate (live)");
+  m_mu = addField(form, "mu", "", "Coulomb friction coefficient (live)");
+  m_dt = addField(form, "dt", "s", "Time step (live); the engine's stability estimate is shown below");
+  m_dtRatio = new QLabel(m_paramBox);
+  m_dtRatio->setToolTip("dt / dt_max from the engine's stability estimate: above 1 the run is expected to blow up");
+  form->addRow("dt/dt_max:", m_dtRatio);
+  m_allowUnstable = new QCheckBox("Allow dt above the stability estimate", m_paramBox);
+  form->addRow("", m_allowUnstable);
+  connect(m_allowUnstable, &QCheckBox::toggled, this, &ControlPanel::validateForm);
+  m_lambda = addField(form, "Cluster \xce\xbb", "R", "Neighbourhood distance of the cluster rule (live)");
+  m_persistence = addField(form, "Persistence", "s", "Time a pair must stay within \xce\xbb R to bond (live)");
+  m_window = addField(form, "Profile window", "s", "Height profiles are averaged over this much simulated time (live)");
+  m_seed = addField(form, "Seed", "", "Seeds the bed and the initial lattice (needs Apply & reset)");
+  v->addLayout(form);
+  m_validation = new QLabel(m_paramBox);
+  m_validation->setWordWrap(true);
+  m_validation->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  v->addWidget(m_validation);
+  auto* row = new QHBoxLayout;
+  m_applyLive = new QPushButton("Apply live", m_paramBox);
+  m_applyLive->setToolTip("Apply k_N, gamma, mu, dt, cluster rule and profile window without restarting");
+  m_applyReset = new QPushButton("Apply && reset", m_paramBox);
+  m_applyReset->setToolTip("Start a new run with every parameter of the form");
+  row->addWidget(m_applyLive);
+  row->addWidget(m_applyReset);
+  v->addLayout(row);
+  connect(m_applyLive, &QPushButton::clicked, this, &ControlPanel::applyLive);
+  connect(m_applyReset, &QPushButton::clicked, this, [this] {
+    QString err;
+    if (auto p = editedParams(&err)) emit resetRequested(*p);
+    else emit message(err);
+  });
+}
+
+void ControlPanel::setFromParams(const gran::SimParams& p) {
+  m_base = p;
+  m_syncing = true;
+  const double deg = p.angle / kDeg;
+  m_angleSlider->setValue(int(std::lround(deg * 10)));
+  m_angleSpin->setValue(deg);
+  const double r = p.bed.roughness;
+  m_roughSlider->setValue(int(std::lround(r * 100)));
+  m_roughSpin->setValue(r);
+  (r == 0.0 ? m_smooth : r == 1.0 ? m_rough : m_custom)->setChecked(true);
+  m_n->setValue(p.particles.empty() ? p.n : int(p.particles.size()));
+  m_radius->setText(g(p.radius));
+  m_kN->setText(g(p.contact.kN));
+  m_gammaN->setText(g(p.contact.gammaN));
+  m_gammaS->setText(g(p.contact.gammaS));
+  m_mu->setText(g(p.contact.mu));
+  m_dt->setText(g(p.dt));
+  m_allowUnstable->setChecked(p.allowUnstableDt);
+  m_lambda->setText(g(p.cluster.lambda));
+  m_persistence->setText(g(p.cluster.persistence));
+  m_window->setText(g(p.profile.window));
+  m_seed->setText(QString::number(p.seed));
+  m_syncing = false;
+  validateForm();
+}
+
+void ControlPanel::updateFromFrame(const gran::Frame& f) {
+  const double ratio = f.stability.ratio;
+  const bool bad = ratio > 1.0;
+  m_dtRatio->setText(QString("%1 (dt_max = %2 s)%3")
+                         .arg(ratio, 0, 'f', 3)
+                         .arg(f.stability.dtMax, 0, 'g', 3)
+                         .arg(bad ? "  \xe2\x9a\xa0 above the stability limit" : ""));
+  // Warning colour plus a symbol and text: never colour alone.
+  m_dtRatio->setStyleSheet(bad ? "color: #d55e00; font-weight: bold;" : "");
+}
+
+std::optional<gran::SimParams> ControlPanel::editedParams(QString* error) const {
+  gran::SimParams p = m_base;
+  struct F {
+    const QLineEdit* e;
+    double* target;
+    const char* name;
+  } fields[] = {{m_radius, &p.radius, "R"},          {m_kN, &p.contact.kN, "k_N"},
+                {m_gammaN, &p.contact.gammaN, "gamma_N"}, {m_gammaS, &p.contact.gammaS, "gamma_S"},
+                {m_mu, &p.contact.mu, "mu"},         {m_dt, &p.dt, "dt"},
+                {m_lambda, &p.cluster.lambda, "cluster lambda"}, {m_persistence, &p.cluster.persistence, "persistence"},
+                {m_window, &p.profile.window, "profile window"}};
+  for (const auto& f : fields) {
+    if (!readDouble(f.e, *f.target)) {
+      if (error) *error = QString("%1: '%2' is not a number (use a '.' decimal point)").arg(f.name, f.e->text());
+      return std::nullopt;
+    }
+  }
+  bool ok = false;
+  const qulonglong seed = m_seed->text().trimmed().toULongLong(&ok);
+  if (!ok) {
+    if (error) *error = QString("seed: '%1' is not a non-negative integer").arg(m_seed->text());
+    return std::nullopt;
+  }
+  p.seed = seed;
+  if (p.particles.empty()) p.n = m_n->value();
+  p.allowUnstableDt = m_allowUnstable->isChecked();
+  p.angle = m_angleSpin->value() * kDeg;
+  p.bed.roughness = m_roughSpin->value();
+  try {
+    p.validate();  // the engine's own message names the field and the allowed range
+  } catch (const std::exception& e) {
+    if (error) *error = QString::fromStdString(e.what());
+    return std::nullopt;
+  }
+  return p;
+}
+
+void ControlPanel::validateForm() {
+  if (m_syncing) return;
+  QString err;
+  const bool ok = editedParams(&err).has_value();
+  m_validation->setText(ok ? QString() : "\xe2\x9a\xa0 " + err);
+  m_validation->setStyleSheet(ok ? "" : "color: #d55e00;");
+  m_applyLive->setEnabled(ok);
+  m_applyReset->setEnabled(ok);
+}
+
+void ControlPanel::applyLive() {
+  QString err;
+  const auto p = editedParams(&err);
+  if (!p) {
+    emit message(err);
+    return;
+  }
+  m_controller->setLiveParams(p->contact, p->cluster);
+  if (p->dt != m_base.dt || p->allowUnstableDt != m_base.allowUnstableDt)
+    m_controller->setTimeStep(p->dt, p->allowUnstableDt);
+  if (p->profile.window != m_base.profile.window) m_controller->setProfileWindow(p->profile.window);
+  m_base.contact = p->contact;
+  m_base.cluster = p->cluster;
+  m_base.dt = p->dt;
+  m_base.allowUnstableDt = p->allowUnstableDt;
+  m_base.profile.window = p->profile.window;
+  emit message("Applied live: contact law, cluster rule, dt and profile window");
+}
+
+}  // namespace ui

@@ -1,0 +1,103 @@
+// SPDX-License-Identifier: MIT
+// The dock panels' controls. Live controls (angle, roughness, speed) go straight to the controller; the
+// parameter form builds a SimParams, validates it with SimParams::validate() (the engine's own message is
+// shown), and applies it live (contact, cluster rule, dt, profile window) or on "Apply & reset" (anything,
+// through a new Simulation).
+#pragma once
+
+#include <QWidget>
+
+#include <optional>
+
+#include "gran/frame.hpp"
+#include "gran/params.hpp"
+
+class QAction;
+class QButtonGroup;
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QFormLayout;
+class QLabel;
+class QLineEdit;
+class QPushButton;
+class QRadioButton;
+class QSlider;
+class QSpinBox;
+class QTimer;
+class QToolButton;
+
+namespace ui {
+
+class SimController;
+
+struct RunActions {
+  QAction* playPause;
+  QAction* step;
+  QAction* stepN;
+  QAction* reset;
+};
+
+class ControlPanel : public QWidget {
+  Q_OBJECT
+public:
+  ControlPanel(SimController* c, const RunActions& actions, QWidget* parent = nullptr);
+
+  /// Shows a simulation's parameters in every field (after a preset, scenario, checkpoint or reset).
+  void setFromParams(const gran::SimParams& p);
+  /// Per-frame read-outs: dt/dt_max, angle and roughness if changed elsewhere.
+  void updateFromFrame(const gran::Frame& f);
+  /// The form's parameters on top of `base`; on failure returns nullopt and sets `error`.
+  std::optional<gran::SimParams> editedParams(QString* error) const;
+  std::int64_t stepsPerClick() const;
+
+  // Programmatic live changes (menus, tests) that keep the widgets in sync.
+  void setAngleDeg(double deg);
+  void setRoughness(double r);
+  /// +1: faster (double the real-time factor, past 1000x: as fast as possible); -1: slower (from "as fast as
+  /// possible" to real time, then halve). Returns a status line.
+  QString changeSpeed(int direction);
+
+  QWidget* runBox() const { return m_runBox; }
+  QWidget* chuteBox() const { return m_chuteBox; }
+  QWidget* paramBox() const { return m_paramBox; }
+
+signals:
+  /// Apply & reset pressed with valid parameters.
+  void resetRequested(const gran::SimParams& p);
+  void message(const QString& text);
+
+private:
+  void buildRun(const RunActions& a);
+  void buildChute();
+  void buildParams();
+  void validateForm();
+  void applyLive();
+  void sendSpeed();
+  QLineEdit* addField(QFormLayout* form, const QString& label, const QString& unit, const QString& tip);
+
+  SimController* m_controller;
+  gran::SimParams m_base;  // parameters of the running simulation; fields the form does not show come from it
+  QWidget *m_runBox, *m_chuteBox, *m_paramBox;
+  // run
+  QSpinBox* m_stepN;
+  QComboBox* m_speedMode;
+  QDoubleSpinBox* m_speedFactor;
+  // chute
+  QSlider* m_angleSlider;
+  QDoubleSpinBox* m_angleSpin;
+  QRadioButton *m_smooth, *m_rough, *m_custom;
+  QSlider* m_roughSlider;
+  QDoubleSpinBox* m_roughSpin;
+  QTimer* m_roughDebounce;
+  bool m_syncing = false;
+  // parameters
+  QSpinBox* m_n;
+  QLineEdit *m_radius, *m_kN, *m_gammaN, *m_gammaS, *m_mu, *m_dt, *m_lambda, *m_persistence, *m_seed, *m_window;
+  QCheckBox* m_allowUnstable;
+  QLabel* m_dtRatio;
+  QLabel* m_validation;
+  QPushButton *m_applyLive, *m_applyReset;
+};
+
+}  // namespace ui

@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: MIT
+// GL only: uploads instance buffers and draws them. One instanced draw call per buffer and period copy,
+// whatever the number of disks (no per-disk calls), so 100,000 disks stay fluid. Must be used with the
+// owning QOpenGLWidget's context current; release() frees everything (called on aboutToBeDestroyed).
+#pragma once
+
+#include <QMatrix4x4>
+#include <QOpenGLBuffer>
+#include <QOpenGLExtraFunctions>
+#include <QOpenGLShaderProgram>
+#include <QOpenGLVertexArrayObject>
+
+#include <memory>
+#include <vector>
+
+#include "ui/frame_to_instances.hpp"
+
+namespace ui {
+
+class DiskRenderer : protected QOpenGLExtraFunctions {
+public:
+  /// Compiles the shaders from the resources; returns false (with log()) on failure.
+  bool initialize();
+  void release();
+  bool isInitialized() const { return m_ready; }
+  QString log() const { return m_log; }
+
+  enum Layer { Mobile = 0, Bed = 1 };
+  void upload(Layer layer, const std::vector<DiskInstance>& disks);
+  /// Draws a layer; offsetX shifts it by whole periods (ghost copies), opacity fades them.
+  void draw(Layer layer, const QMatrix4x4& clip, float metresPerPixel, float offsetX, float opacity);
+  /// Draws line segments (pairs of world points) in one colour.
+  void drawLines(const std::vector<float>& xy, const QMatrix4x4& clip, const QColor& color);
+  std::size_t count(Layer layer) const { return m_count[layer]; }
+
+private:
+  bool m_ready = false;
+  QString m_log;
+  std::unique_ptr<QOpenGLShaderProgram> m_disk, m_line;
+  QOpenGLBuffer m_quad{QOpenGLBuffer::VertexBuffer};
+  QOpenGLBuffer m_inst[2] = {QOpenGLBuffer(QOpenGLBuffer::VertexBuffer), QOpenGLBuffer(QOpenGLBuffer::VertexBuffer)};
+  QOpenGLVertexArrayObject m_vao[2];
+  QOpenGLBuffer m_lines{QOpenGLBuffer::VertexBuffer};
+  QOpenGLVertexArrayObject m_lineVao;
+  std::size_t m_count[2] = {0, 0};
+};
+
+}  // namespace ui

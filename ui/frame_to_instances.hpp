@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: MIT
+// The visual layer (OVITO's "vis element"): turns a Frame into renderer-agnostic instance data. Pure, no GL
+// and no Qt, so it is unit-tested directly; the GL renderer, the PNG painter and the SVG writer all draw
+// from its output, so the screen and the exports always agree.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "gran/frame.hpp"
+#include "ui/colormap.hpp"
+
+namespace ui {
+
+enum class ColorMode { Plain, Speed, Cluster, Spin };
+
+struct ViewStyle {
+  ColorMode mode = ColorMode::Plain;
+  ColorMap map = ColorMap::Viridis;
+  bool sticks = true;        ///< velocity stick inside each disk
+  bool boldClusters = true;  ///< cluster members drawn bold (paper's Figs. 4, 8, 13)
+};
+
+/// One disk for the GPU (32 bytes, tightly packed, in world coordinates [m]).
+struct DiskInstance {
+  float x, z, r;       ///< centre and radius [m]
+  float sx, sz;        ///< velocity stick from the centre, in units of r (|s| <= 1; 0 = no stick)
+  float outline;       ///< outline width as a fraction of r (bold clusters have a thick one)
+  std::uint32_t fill;  ///< RGBA8 fill
+  std::uint32_t line;  ///< RGBA8 outline (the stick's colour is stickColor(fill))
+};
+static_assert(sizeof(DiskInstance) == 32);
+
+/// What the colour bar shows (empty label: no bar).
+struct ColorBar {
+  std::string label;
+  double lo = 0, hi = 1;
+  ColorMap map = ColorMap::Viridis;
+  bool categorical = false;
+};
+
+struct Instances {
+  std::uint64_t serial = 0;
+  std::vector<DiskInstance> disks;  ///< mobile disks, in the frame's order
+  double maxSpeed = 0;              ///< [m/s], the stick scale (fastest particle's stick spans its radius)
+  ColorBar bar;
+};
+
+/// Mobile disks of a frame.
+Instances frameToInstances(const gran::Frame& f, const ViewStyle& s);
+/// Bed (fixed) disks of a frame: distinct colour, no stick, never bold.
+std::vector<DiskInstance> bedToInstances(const gran::Frame& f);
+
+/// The stick colour that contrasts with a fill (dark on light fills, light on dark ones). The GL shader
+/// applies the same rule.
+std::uint32_t stickColor(std::uint32_t fill);
+
+/// Fills used for plain free disks, bold cluster members and the bed (exports and tests refer to them).
+constexpr std::uint32_t kPlainFill = rgba(0xf2, 0xf2, 0xf2);
+constexpr std::uint32_t kClusterFill = rgba(0x26, 0x26, 0x26);
+constexpr std::uint32_t kBedFill = rgba(0x9c, 0x86, 0x6e);
+constexpr float kThinOutline = 0.08f;
+constexpr float kBoldOutline = 0.30f;
+
+}  // namespace ui

@@ -1,0 +1,92 @@
+// SPDX-License-Identifier: MIT
+// The main window only wires widgets to the controller: menus and shortcuts, docks, status bar, banner,
+// settings, themes, presentation mode, recent files and the scripted screenshot mode.
+#pragma once
+
+#include <QMainWindow>
+#include <QTimer>
+
+#include <memory>
+
+#include "ui/app_options.hpp"
+#include "ui/exporter.hpp"
+#include "ui/frame_to_instances.hpp"
+#include "ui/theme.hpp"
+
+class QAction;
+class QActionGroup;
+class QDockWidget;
+class QLabel;
+class QMenu;
+class QPushButton;
+
+namespace ui {
+
+class ChartsPanel;
+class ControlPanel;
+class SimController;
+class ViewportWidget;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+public:
+  explicit MainWindow(const AppOptions& options = {}, QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  SimController* controller() const { return m_controller.get(); }
+  ViewportWidget* viewport() const { return m_viewport; }
+  ChartsPanel* charts() const { return m_charts; }
+  ControlPanel* controls() const { return m_controls; }
+  const Exporter& exporter() const { return *m_exporter; }
+  /// Loads a scenario file; returns an error message or empty.
+  QString openScenario(const QString& path);
+  QString openCheckpoint(const QString& path);
+  void loadPreset(const QString& name);
+  void setColorMode(ColorMode m);
+  void setTheme(Theme t);
+  bool bannerVisible() const;
+  QString bannerText() const;
+
+protected:
+  void closeEvent(QCloseEvent* e) override;
+
+private:
+  void buildActions();
+  void buildMenus();
+  void buildDocks();
+  void buildStatusBar();
+  void restoreSettings();
+  void updateStatus();
+  void rebuildRecent();
+  void addRecent(const QString& path);
+  void showBanner(const QString& text);
+  void report(const QString& title, const QString& error, const QString& okMessage);
+  void togglePresentation(bool on);
+  void startScript(std::int64_t steps, const QString& path);
+  void applyViewStyle();
+  QString askSave(const QString& title, const QString& filter, const QString& suffix);
+  QAction* act(const QString& text, const QKeySequence& key, std::function<void()> fn, const QString& tip = {});
+
+  AppOptions m_options;
+  std::unique_ptr<SimController> m_controller;  // outlives nothing that reads it: reset in the destructor first
+  ViewportWidget* m_viewport = nullptr;
+  ChartsPanel* m_charts = nullptr;
+  ControlPanel* m_controls = nullptr;
+  std::unique_ptr<Exporter> m_exporter;
+  QDockWidget *m_controlDock = nullptr, *m_plotDock = nullptr;
+  QWidget* m_banner = nullptr;
+  QLabel* m_bannerText = nullptr;
+  QMenu* m_recentMenu = nullptr;
+  QTimer m_statusTimer;
+  QLabel *m_sTime, *m_sStep, *m_sRate, *m_sFps, *m_sN, *m_sEnergy, *m_sDt;
+  // actions
+  QAction *m_play, *m_step, *m_stepN, *m_reset, *m_presentation, *m_tilted, *m_sticks, *m_bold, *m_ghosts;
+  QActionGroup *m_colorGroup, *m_mapGroup, *m_themeGroup;
+  Theme m_theme = Theme::Light;
+  QString m_scenarioName = "demo";
+  QByteArray m_stateBeforePresentation;
+  double m_fontBeforePresentation = 0;
+  bool m_scripted = false;
+};
+
+}  // namespace ui

@@ -1,0 +1,175 @@
+// SPDX-License-Identifier: MIT
+#include "ui/scene_painter.hpp"
+
+#include <QLinearGradient>
+#include <QPainterPath>
+
+#include <algorithm>
+#include <cmath>
+
+namespace ui {
+
+QColor toQColor(std::uint32_t c) { return QColor(int(red(c)), int(green(c)), int(blue(c)), int(alpha(c))); }
+
+QRectF sceneBounds(const gran::Frame& f) {
+  double z0 = 0, z1 = 0;
+  bool any = false;
+  auto take = [&](double lo, double hi) {
+    z0 = any ? std::min(z0, lo) : lo;
+    z1 = any ? std::max(z1, hi) : hi;
+    any = true;
+  };
+  for (std::size_t i = 0; i < f.bedZ.size() && i < f.bedR.size(); ++i) take(f.bedZ[i] - f.bedR[i], f.bedZ[i] + f.bedR[i]);
+  for (std::size_t i = 0; i < f.z.size() && i < f.r.size(); ++i) take(f.z[i] - f.r[i], f.z[i] + f.r[i]);
+  const double L = f.length > 0 ? f.length : 1.0;
+  if (!any) return {0, -0.5 * L, L, L};
+  return QRectF(0, z0, L, std::max(z1 - z0, 1e-9));
+}
+
+void paintDisks(QPainter& p, QSizeF size, const ViewTransform& t, const std::vector<DiskInstance>& disks,
+                double offsetX, double opacity) {
+  p.save();
+  p.setOpacity(opacity);
+  const QRectF view(-size.width() * 0.05, -size.height() * 0.05, size.width() * 1.1, size.height() * 1.1);
+  for (const auto& d : disks) {
+    const QPointF c = t.toScreen(d.x + offsetX, d.z, size);
+    const double r = d.r * t.scale;
+    if (!view.intersects(QRectF(c.x() - r, c.y() - r, 2 * r, 2 * r))) continue;
+    // Outline drawn as a ring inside the disk, as in the shader: the disk never grows past its radius.
+    const double w = std::max(0.5, d.outline * r);
+    p.setPen(QPen(toQColor(d.line), w));
+    p.setBrush(toQColor(d.fill));
+    p.drawEllipse(c, r - w / 2, r - w / 2);
+    if (d.sx != 0.f || d.sz != 0.f) {
+      const QPointF e = t.toScreen(d.x + offsetX + d.sx * d.r * (1.0 - d.outline), d.z + d.sz * d.r * (1.0 - d.outline), size);
+      p.setPen(QPen(toQColor(stickColor(d.fill)), std::max(0.6, 0.14 * r), Qt::SolidLine, Qt::RoundCap));
+      p.drawLine(c, e);
+    }
+  }
+  p.restore();
+}
+
+void paintSeams(QPainter& p, QSizeF size, const ViewTransform& t, const gran::Frame& f, const SceneOptions& o) {
+  const QRectF b = sceneBounds(f);
+  QColor c = o.foreground;
+  c.setAlphaF(0.45f);
+  QPen pen(c, 1.2 * o.uiScale, Qt::DashLine);
+  p.save();
+  p.setPen(pen);
+  const double pad = 0.15 * b.height();
+  for (double x : {0.0, f.length}) p.drawLine(t.toScreen(x, b.top() - pad, size), t.toScreen(x, b.bottom() + pad, size));
+  p.restore();
+}
+
+namespace {
+
+double niceLength(double target) {
+  const double e = std::pow(10.0, std::floor(std::log10(target)));
+  for (double m : {1.0, 2.0, 5.0, 10.0})
+    if (m * e >= target) return m * e;
+  return 10 * e;
+}
+
+QString num(double v) { return QString::number(v, 'g', 3); }
+
+}  // namespace
+
+void paintOverlays(QPainter& p, QSizeF size, const ViewTransform& t, const Instances& inst, const gran::Frame& f,
+                   const SceneOptions& o) {
+  p.save();
+  p.setRenderHint(QPainter::Antialiasing);
+  QFont font = p.font();
+  font.setPointSizeF(font.pointSizeF() * o.uiScale);
+  p.setFont(font);
+  const QFontMetricsF fm(font);
+  const double m = 12 * o.uiScale;
+  // Scale bar: a round length near 120 px, also given in particle radii.
+  if (o.scaleBar && t.scale > 0) {
+    const double len = niceLength(120.0 * o.uiScale / t.scale);
+    const double px = len * t.scale;
+    const QPointF a(m, size.height() - m), b(m + px, size.height() - m);
+    p.setPen(QPen(o.foreground, 2.5 * o.uiScale, Qt::SolidLine, Qt::FlatCap));
+    p.drawLine(a, b);
+    p.drawLine(a, a - QPointF(0, 6 * o.uiScale));
+    p.drawLine(b, b - QPointF(0, 6 * o.uiScale));
+    QString label = num(len) + " m";
+    if (f.radius > 0) label += QString(" = %1 R").arg(num(len / f.radius));
+    p.drawText(QPointF(m, size.height() - m - 9 * o.uiScale), label);
+  }
+  // Flow direction: down-slope is -x, drawn with the current tilt.
+  {
+    const QPointF c0 = t.toScreen(0, 0, size), c1 = t.toScreen(-1, 0, size);
+    QPointF d = c1 - c0;
+    const double n = std::hypot(d.x(), d.y());
+    if (n > 0) {
+      d /= n;
+      const double len = 40 * o.uiScale;
+      // Centred below the label in the top-right corner, whatever the direction.
+      const QPointF mid(size.width() - m - 30 * o.uiScale, m + fm.height() + 30 * o.uiScale);
+      const QPointF start = mid - d * len / 2, end = mid + d * len / 2;
+      p.setPen(QPen(o.foreground, 2 * o.uiScale));
+      p.drawLine(start, end);
+      const QPointF nrm(-d.y(), d.x());
+      QPolygonF head;
+      head << end << end - d * 9 * o.uiScale + nrm * 5 * o.uiScale << end - d * 9 * o.uiScale - nrm * 5 * o.uiScale;
+      p.setBrush(o.foreground);
+      p.drawPolygon(head);
+      const QString s = "flow (down-slope, \xe2\x88\x92x)";
+      p.drawText(QPointF(size.width() - m - fm.horizontalAdvance(s), m + fm.ascent()), s);
+    }
+  }
+  // Colour bar.
+  if (o.colorBar && !inst.bar.label.empty()) {
+    const double w = 180 * o.uiScale, h = 12 * o.uiScale;
+    const QRectF r(size.width() - m - w, size.height() - m - h - fm.height(), w, h);
+    if (inst.bar.categorical) {
+      const int k = 7;
+      for (int i = 0; i < k; ++i) {
+        p.fillRect(QRectF(r.left() + i * w / k, r.top(), w / k, h), toQColor(categoryColor(i)));
+      }
+    } else {
+      QLinearGradient g(r.topLeft(), r.topRight());
+      for (int i = 0; i <= 10; ++i) g.setColorAt(i / 10.0, toQColor(mapColor(inst.bar.map, i / 10.0)));
+      p.fillRect(r, g);
+    }
+    p.setPen(QPen(o.foreground, 1));
+    p.setBrush(Qt::NoBrush);
+    p.drawRect(r);
+    p.drawText(QPointF(r.left(), r.top() - 4 * o.uiScale), QString::fromStdString(inst.bar.label));
+    if (!inst.bar.categorical) {
+      p.drawText(QPointF(r.left(), r.bottom() + fm.ascent() + 2), num(inst.bar.lo));
+      const QString hi = num(inst.bar.hi);
+      p.drawText(QPointF(r.right() - fm.horizontalAdvance(hi), r.bottom() + fm.ascent() + 2), hi);
+    } else {
+      p.drawText(QPointF(r.left(), r.bottom() + fm.ascent() + 2), "colours repeat every 7 clusters");
+    }
+  }
+  // Legend: what bold and faded mean, so the picture explains itself.
+  {
+    const QString s = QString("t = %1 s   step %2   L = %3 m (periodic; faded: neighbouring periods)   bold: in a cluster")
+                          .arg(QString::number(f.time, 'f', 3))
+                          .arg(f.step)
+                          .arg(num(f.length));
+    p.setPen(o.foreground);
+    p.drawText(QPointF(m, m + fm.ascent()), s);
+  }
+  p.restore();
+}
+
+void paintScene(QPainter& p, QSizeF size, const ViewTransform& t, const Instances& inst,
+                const std::vector<DiskInstance>& bed, const gran::Frame& f, const SceneOptions& o) {
+  p.fillRect(QRectF(QPointF(0, 0), size), o.background);
+  p.setRenderHint(QPainter::Antialiasing);
+  if (o.ghosts && f.length > 0) {
+    for (double off : {-f.length, f.length}) {
+      paintDisks(p, size, t, bed, off, kGhostAlpha);
+      paintDisks(p, size, t, inst.disks, off, kGhostAlpha);
+    }
+  }
+  paintDisks(p, size, t, bed, 0, 1.0);
+  paintDisks(p, size, t, inst.disks, 0, 1.0);
+  if (o.seams) paintSeams(p, size, t, f, o);
+  paintOverlays(p, size, t, inst, f, o);
+}
+
+}  // namespace ui

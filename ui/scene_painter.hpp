@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: MIT
+// QPainter renderer of the same instance data the GL viewport draws: used for PNG snapshots at any
+// resolution (beyond screen size) and for the overlays (scale bar, colour bar, flow arrow, seam labels)
+// that the viewport paints on top of its GL scene.
+#pragma once
+
+#include <QColor>
+#include <QPainter>
+#include <QRectF>
+#include <QSizeF>
+
+#include "ui/frame_to_instances.hpp"
+#include "ui/view_transform.hpp"
+
+namespace ui {
+
+struct SceneOptions {
+  bool ghosts = true;      ///< faded copies of the neighbouring periods (wrap-around is visible)
+  bool seams = true;       ///< dashed lines at x = 0 and x = L, the periodic seams
+  bool scaleBar = true;
+  bool colorBar = true;
+  QColor background = QColor(0xfb, 0xfb, 0xf8);
+  QColor foreground = QColor(0x20, 0x20, 0x20);  ///< text, seams, scale bar
+  double uiScale = 1.0;    ///< text and line size factor (presentation mode, large exports)
+};
+
+/// Opacity of the ghost copies of the neighbouring periods.
+constexpr double kGhostAlpha = 0.28;
+
+/// World rectangle to fit: one period [0, L] in x, bed bottom to the highest disk in z [m].
+QRectF sceneBounds(const gran::Frame& f);
+
+/// Disks shifted by offsetX [m] (ghost periods), with an opacity.
+void paintDisks(QPainter& p, QSizeF size, const ViewTransform& t, const std::vector<DiskInstance>& disks,
+                double offsetX, double opacity);
+/// Seam lines at x = 0 and x = L.
+void paintSeams(QPainter& p, QSizeF size, const ViewTransform& t, const gran::Frame& f, const SceneOptions& o);
+/// Scale bar, colour bar, flow-direction arrow and a one-line legend.
+void paintOverlays(QPainter& p, QSizeF size, const ViewTransform& t, const Instances& inst, const gran::Frame& f,
+                   const SceneOptions& o);
+/// Everything: background, ghosts, bed, disks, seams, overlays.
+void paintScene(QPainter& p, QSizeF size, const ViewTransform& t, const Instances& inst,
+                const std::vector<DiskInstance>& bed, const gran::Frame& f, const SceneOptions& o);
+
+QColor toQColor(std::uint32_t rgba8);
+
+}  // namespace ui

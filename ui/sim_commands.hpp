@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: MIT
+// Commands from the GUI to the simulation thread. They are queued under a mutex and applied between step
+// batches only (Box2D's "locked world" rule), so the engine never sees a change in the middle of a step.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <variant>
+
+#include "gran/params.hpp"
+#include "gran/simulation.hpp"
+
+namespace ui {
+
+enum class SpeedMode {
+  Fastest,   ///< step as fast as the machine allows
+  RealTime   ///< simulated time advances `factor` times as fast as wall-clock time
+};
+
+namespace cmd {
+struct SetAngle { double rad; };
+struct SetRoughness { double r; };
+struct Pause {};
+struct Resume {};
+struct StepN { std::int64_t n; };  ///< run n more steps, then pause (works whether running or paused)
+/// Build a new Simulation from params (on the sim thread). Empty name: rebuild the last applied scenario.
+struct Reset { std::shared_ptr<const gran::SimParams> params; std::string name; bool run = true; };
+/// Continue from a simulation built elsewhere (a loaded checkpoint).
+struct Replace { std::shared_ptr<gran::Simulation> sim; std::string name; };
+struct SetSpeed { SpeedMode mode; double factor; };
+struct SetDt { double dt; bool allowUnstable; };
+struct SetLive { gran::ContactParams contact; gran::ClusterParams cluster; };
+struct SetProfileWindow { double seconds; };
+/// Runs arbitrary code on the sim thread between batches (exports, checkpoints).
+struct Call { std::function<void(gran::Simulation*)> fn; };
+}  // namespace cmd
+
+using Command = std::variant<cmd::SetAngle, cmd::SetRoughness, cmd::Pause, cmd::Resume, cmd::StepN, cmd::Reset,
+                             cmd::Replace, cmd::SetSpeed, cmd::SetDt, cmd::SetLive, cmd::SetProfileWindow,
+                             cmd::Call>;
+
+}  // namespace ui

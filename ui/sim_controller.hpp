@@ -1,0 +1,110 @@
+// SPDX-License-Identifier: MIT
+// Owns the simulation thread. GUI -> sim: a mutex-protected command queue drained between step batches.
+// Sim -> GUI: immutable frames through gran::FrameMailbox (latest wins, at most ~60 per second) and a small
+// SideData record (energy series, provenance) at ~10 Hz. The GUI pulls both on its own timers; the only
+// signals are rare state changes. No lock is held while stepping or drawing.
+#pragma once
+
+#include <QObject>
+#include <QString>
+
+#include <atomic>
+#include <condition_variable>
+#include <future>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "gran/frame.hpp"
+#include "gran/io.hpp"
+#include "ui/sim_commands.hpp"
+
+namespace ui {
+
+/// Published by the sim thread together with frames, at a lower rate. Immutable once published.
+struct SideData {
+  std::uint64_t frameSerial = 0;
+  std::vector<gran::EnergySample> energy;  ///< whole run, evenly decimated (EnergySeries)
+  gran::Metadata provenance;               ///< gran::provenance() of the current state
+  gran::SimParams params;                  ///< the running simulation's parameters (with live changes)
+  std::string scenarioName;
+  std::vector<std::string> warnings;       ///< Simulation::warnings()
+  bool running = false;
+};
+
+/// A consistent picture of one instant, taken on the sim thread (for exports).
+struct Capture {
+  std::shared_ptr<const gran::Frame> frame;
+  std::shared_ptr<const SideData> side;
+};
+
+class SimController : public QObject {
+  Q_OBJECT
+public:
+  explicit SimController(QObject* parent = nullptr);
+  /// Requests stop and joins the worker (safe while it is running).
+  ~SimController() override;
+
+  // --- commands (GUI thread; any thread is safe) ---
+  void start(const gran::SimParams& p, const std::string& name, bool run = true);
+  void setAngle(double rad) { post(cmd::SetAngle{rad}); }
+  void setRoughness(double r) { post(cmd::SetRoughness{r}); }
+  void pause() { post(cmd::Pause{}); }
+  void resume() { post(cmd::Resume{}); }
+  void togglePause() { isRunning() ? pause() : resume(); }
+  void stepN(std::int64_t n) { post(cmd::StepN{n}); }
+  void reset() { post(cmd::Reset{nullptr, {}, isRunning()}); }
+  void setSpeed(SpeedMode mode, double factor) { post(cmd::SetSpeed{mode, factor}); }
+  void setTimeStep(double dt, bool allowUnstable) { post(cmd::SetDt{dt, allowUnstable}); }
+  void setLiveParams(const gran::ContactParams& c, const gran::ClusterParams& cl) { post(cmd::SetLive{c, cl}); }
+  void setProfileWindow(double seconds) { post(cmd::SetProfileWindow{seconds}); }
+  void replaceSimulation(gran::Simulation sim, const std::string& name);
+  /// Runs fn(sim) on the sim thread between batches. The future is broken if there is no simulation.
+  template <class R>
+  std::future<R> call(std::function<R(gran::Simulation&)> fn) {
+    auto task = std::make_shared<std::packaged_task<R(gran::Simulation&)>>(std::move(fn));
+    auto fut = task->get_future();
+    post(cmd::Call{[task](gran::Simulation* s) {
+      if (s) (*task)(*s);
+    }});
+    return fut;
+  }
+  /// A consistent frame + provenance + energy series of one instant (waits for the current batch).
+  std::future<Capture> capture();
+
+  // --- state (any thread) ---
+  std::shared_ptr<const gran::Frame> latestFrame() const { return m_mailbox.latest(); }
+  std::shared_ptr<const SideData> side() const;
+  bool isRunning() const { return m_running.load(); }
+
+signals:
+  void runningChanged(bool running);
+  /// The engine detected a blow-up; the run is paused and the state is the last good one.
+  void blowUp(const QString& message);
+  /// A command could not be applied (e.g. an unstable dt, bad parameters); nothing changed.
+  void commandFailed(const QString& message);
+  /// A new simulation was built or loaded (the GUI re-reads its parameters from side()).
+  void simulationReplaced();
+
+private:
+  struct Worker;
+  void post(Command c);
+  void run(std::stop_token st);
+
+  gran::FrameMailbox m_mailbox;
+  mutable std::mutex m_sideMutex;
+  std::shared_ptr<const SideData> m_side;
+
+  std::mutex m_queueMutex;
+  std::condition_variable m_wake;
+  std::vector<Command> m_queue;
+  bool m_stop = false;
+  std::atomic<bool> m_running{false};
+
+  std::unique_ptr<Worker> m_worker;  // state touched only by the sim thread
+  std::jthread m_thread;             // last member: started after, joined before everything above
+};
+
+}  // namespace ui

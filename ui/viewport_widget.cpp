@@ -1,0 +1,196 @@
+// SPDX-License-Identifier: MIT
+#include "ui/viewport_widget.hpp"
+
+#include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QPainter>
+#include <QSurfaceFormat>
+#include <QWheelEvent>
+
+#include <cmath>
+
+#include "ui/sim_controller.hpp"
+
+namespace ui {
+
+ViewportWidget::ViewportWidget(SimController* controller, QWidget* parent)
+    : QOpenGLWidget(parent), m_controller(controller) {
+  QSurfaceFormat fmt = format();
+  fmt.setVersion(3, 3);
+  fmt.setProfile(QSurfaceFormat::CoreProfile);
+  fmt.setSamples(0);  // edges are antialiased in the fragment shader
+  setFormat(fmt);
+  setMinimumSize(320, 200);
+  setFocusPolicy(Qt::StrongFocus);
+  setAccessibleName("Chute view");
+  setToolTip("Drag to pan, wheel to zoom, double-click to fit");
+  connect(&m_timer, &QTimer::timeout, this, &ViewportWidget::poll);
+  m_timer.start(16);
+  m_fpsClock.start();
+}
+
+ViewportWidget::~ViewportWidget() { cleanup(); }
+
+void ViewportWidget::cleanup() {
+  if (!m_renderer.isInitialized() || !context()) return;
+  makeCurrent();
+  m_renderer.release();
+  doneCurrent();
+}
+
+void ViewportWidget::setViewStyle(const ViewStyle& s) {
+  m_style = s;
+  m_styleDirty = true;
+  update();
+}
+
+void ViewportWidget::setTilted(bool on) {
+  m_tilted = on;
+  fitToView();
+}
+
+void ViewportWidget::setSceneOptions(const SceneOptions& o) {
+  m_options = o;
+  update();
+}
+
+double ViewportWidget::currentTilt() const { return (m_tilted && m_frame) ? m_frame->angle : 0.0; }
+
+ViewTransform ViewportWidget::transform() const {
+  ViewTransform t = m_view;
+  t.tilt = currentTilt();
+  return t;
+}
+
+void ViewportWidget::fitToView() {
+  m_autoFit = true;
+  if (m_frame) m_view = ViewTransform::fit(sceneBounds(*m_frame), size(), currentTilt());
+  update();
+}
+
+void ViewportWidget::zoomBy(double f) {
+  m_autoFit = false;
+  m_view.tilt = currentTilt();
+  m_view.zoomAt(QPointF(width() / 2.0, height() / 2.0), size(), f);
+  update();
+}
+
+void ViewportWidget::poll() {
+  // Frames per second shown = frames actually painted with new content, over the last second.
+  if (m_fpsClock.elapsed() >= 1000) {
+    m_fps = m_fpsCount * 1000.0 / double(m_fpsClock.restart());
+    m_fpsCount = 0;
+  }
+  auto f = m_controller->latestFrame();
+  if (!f || (m_frame && f->serial == m_frame->serial)) return;
+  const bool first = !m_frame || f->length != m_frame->length || f->step < m_frame->step;
+  m_frame = std::move(f);
+  if (first || m_autoFit) {
+    // Follow the pile while the user has not taken over; grow-only, so a bouncing grain doesn't jitter it.
+    const ViewTransform fit = ViewTransform::fit(sceneBounds(*m_frame), size(), currentTilt());
+    if (first || fit.scale < m_view.scale * 0.999 || std::abs(fit.tilt - m_view.tilt) > 1e-9) m_view = fit;
+  }
+  update();
+}
+
+void ViewportWidget::initializeGL() {
+  connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &ViewportWidget::cleanup, Qt::UniqueConnection);
+  m_glFailed = !m_renderer.initialize();
+  if (m_glFailed) qWarning("chute: GL shaders failed, drawing with QPainter: %s", qPrintable(m_renderer.log()));
+  m_uploadedSerial = 0;
+  m_uploadedBed = -1;
+  m_styleDirty = true;
+}
+
+void ViewportWidget::resizeGL(int, int) {
+  if (m_autoFit && m_frame) m_view = ViewTransform::fit(sceneBounds(*m_frame), size(), currentTilt());
+}
+
+void ViewportWidget::paintGL() {
+  const QSizeF sz = size();
+  const ViewTransform t = transform();
+  if (m_frame && (m_frame->serial != m_uploadedSerial || m_styleDirty)) {
+    m_instances = frameToInstances(*m_frame, m_style);
+    if (!m_glFailed) m_renderer.upload(DiskRenderer::Mobile, m_instances.disks);
+    m_uploadedSerial = m_frame->serial;
+    m_styleDirty = false;
+    ++m_fpsCount;
+    emit frameShown();
+  }
+  if (m_frame && m_frame->bedVersion != m_uploadedBed) {
+    m_bed = bedToInstances(*m_frame);
+    if (!m_glFailed) m_renderer.upload(DiskRenderer::Bed, m_bed);
+    m_uploadedBed = m_frame->bedVersion;
+  }
+
+  if (m_glFailed || !m_frame) {
+    QPainter p(this);
+    if (m_frame) {
+      paintScene(p, sz, t, m_instances, m_bed, *m_frame, m_options);
+    } else {
+      p.fillRect(rect(), m_options.background);
+      p.setPen(m_options.foreground);
+      p.drawText(rect(), Qt::AlignCenter, "Building the simulation\xe2\x80\xa6");
+    }
+    return;
+  }
+
+  const QColor bg = m_options.background;
+  glClearColor(bg.redF(), bg.greenF(), bg.blueF(), 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  const QMatrix4x4 clip = t.clipMatrix(sz);
+  const float mpp = float(1.0 / (t.scale * devicePixelRatioF()));
+  const float L = float(m_frame->length);
+  if (m_options.ghosts && L > 0) {
+    for (float off : {-L, L}) {
+      m_renderer.draw(DiskRenderer::Bed, clip, mpp, off, float(kGhostAlpha));
+      m_renderer.draw(DiskRenderer::Mobile, clip, mpp, off, float(kGhostAlpha));
+    }
+  }
+  m_renderer.draw(DiskRenderer::Bed, clip, mpp, 0.f, 1.f);
+  m_renderer.draw(DiskRenderer::Mobile, clip, mpp, 0.f, 1.f);
+  glDisable(GL_BLEND);
+
+  QPainter p(this);
+  p.setRenderHint(QPainter::Antialiasing);
+  if (m_options.seams) paintSeams(p, sz, t, *m_frame, m_options);
+  paintOverlays(p, sz, t, m_instances, *m_frame, m_options);
+}
+
+void ViewportWidget::mousePressEvent(QMouseEvent* e) {
+  if (e->button() == Qt::LeftButton || e->button() == Qt::MiddleButton) {
+    m_dragging = true;
+    m_lastMouse = e->position().toPoint();
+    setCursor(Qt::ClosedHandCursor);
+  }
+}
+
+void ViewportWidget::mouseMoveEvent(QMouseEvent* e) {
+  if (!m_dragging) return;
+  const QPoint p = e->position().toPoint();
+  m_autoFit = false;
+  m_view.tilt = currentTilt();
+  m_view.panBy(QPointF(p - m_lastMouse));
+  m_lastMouse = p;
+  update();
+}
+
+void ViewportWidget::mouseReleaseEvent(QMouseEvent*) {
+  m_dragging = false;
+  unsetCursor();
+}
+
+void ViewportWidget::mouseDoubleClickEvent(QMouseEvent*) { fitToView(); }
+
+void ViewportWidget::wheelEvent(QWheelEvent* e) {
+  const double steps = e->angleDelta().y() / 120.0;
+  if (steps == 0) return;
+  m_autoFit = false;
+  m_view.tilt = currentTilt();
+  m_view.zoomAt(e->position(), size(), std::pow(1.15, steps));
+  update();
+}
+
+}  // namespace ui
