@@ -10,10 +10,13 @@
 #include <sstream>
 
 #include "gran/io.hpp"
+#include "gran/lammps.hpp"
+#include "gran/tile.hpp"
 #include "gran/presets.hpp"
 #include "gran/runner.hpp"
 #include "gran/scenario.hpp"
 #include "gran/simulation.hpp"
+#include "reproduce_cli.hpp"
 
 namespace {
 
@@ -46,6 +49,8 @@ void progressBar(const gran::RunProgress& p, bool tty) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // `chute-cli reproduce ...`: the paper's figures and criteria (app/reproduce_cli.cpp).
+  if (argc >= 2 && std::string(argv[1]) == "reproduce") return reproduceMain(argc - 1, argv + 1);
   CLI::App app{"chute-cli: 2D molecular dynamics of disks flowing down an inclined chute (Poeschel 1992).\n"
                "Runs a preset or a scenario file and writes energy.csv, profile_*.csv, scenario.json and\n"
                "checkpoint.chk into the output folder.\n\nPresets:\n" + presetList()};
@@ -60,7 +65,8 @@ int main(int argc, char** argv) {
   std::optional<unsigned long long> seed;
   std::optional<std::string> bed, scheme;
   app.footer("Exit codes: 0 success, 1 file error, 2 bad input, 3 the run blew up (see the message).\n"
-             "Example: chute-cli --preset paper-smooth-20 --time 120 --profile-at 90,110 --out out/smooth");
+             "Example: chute-cli --preset paper-smooth-20 --time 120 --profile-at 90,110 --out out/smooth\n"
+             "The paper's figures: chute-cli reproduce --all --out DIR  (see chute-cli reproduce --help)");
   bool allowUnstable = false, quiet = false, listPresets = false, printScenario = false, noCheckpoint = false;
   double energyInterval = 0.01;
   std::vector<double> profileAt;
@@ -90,6 +96,13 @@ int main(int argc, char** argv) {
   app.add_option("--bin-width", binWidth, "profile bin width [R]");
   app.add_option("--window", window, "profile averaging window [s]");
   app.add_flag("--no-checkpoint", noCheckpoint, "do not write checkpoint.chk");
+  int tile = 1;
+  std::string exportLammps;
+  app.add_option("--tile", tile, "replicate the starting state K times along the chute (same depth, K x longer)")
+      ->check(CLI::Range(1, 100000));
+  app.add_option("--export-lammps", exportLammps,
+                 "write a LAMMPS deck (data file, in.chute, run.sh) of the starting state running --steps/--time, "
+                 "and exit");
   app.add_flag("--quiet,-q", quiet, "no progress output");
   app.add_flag("--list-presets", listPresets, "list the presets and exit");
   app.add_flag("--print-scenario", printScenario, "print the scenario JSON that would run, and exit");
@@ -111,8 +124,10 @@ int main(int argc, char** argv) {
     if (!resume.empty()) {
       spec.resumeFrom = resume;
       spec.scenarioName = "resumed from " + resume;
-      if (angle || roughness || bed || n || radius || seed || dt || scheme || threads || binWidth || window)
-        throw gran::ValidationError("--resume: parameter overrides cannot be applied to a checkpoint");
+      if (angle || roughness || bed || n || radius || seed ||
+          ((dt || scheme || threads || binWidth || window) && app.count("--tile") == 0))
+        throw gran::ValidationError("--resume: parameter overrides cannot be applied to a checkpoint (with --tile, "
+                                    "--dt, --scheme, --threads, --bin-width and --window can)");
     } else {
       if (scenarioPath.empty() && presetName.empty()) presetName = "demo";
       gran::SimParams p = scenarioPath.empty() ? gran::preset(presetName) : gran::loadScenario(scenarioPath);
@@ -144,6 +159,36 @@ int main(int argc, char** argv) {
         for (const auto& info : gran::presets())
           if (info.name == presetName) time = info.suggestedTime;
         if (time < 0) throw gran::ValidationError("--time or --steps: give the length of the run");
+      }
+    }
+    const bool tiled = app.count("--tile") > 0;
+    if (tiled || !exportLammps.empty()) {
+      // Materialise the starting state: from the checkpoint, or a fresh scenario.
+      gran::Simulation base = spec.resumeFrom.empty() ? gran::Simulation(spec.params) : gran::loadCheckpoint(spec.resumeFrom);
+      if (tiled) {
+        // The tiled state is an explicit scenario, so numerics may be chosen afresh (used by the benchmarks).
+        spec.params = gran::tiledScenario(base, tile);
+        if (scheme) spec.params.scheme = *scheme == "gear6" ? gran::Scheme::Gear6
+                                         : *scheme == "verlet" ? gran::Scheme::VelocityVerlet
+                                                               : gran::Scheme::Gear6PEC2;
+        if (threads) spec.params.threads = *threads;
+        if (dt) spec.params.dt = *dt;
+        if (binWidth) spec.params.profile.binWidth = *binWidth;
+        if (window) spec.params.profile.window = *window;
+        spec.params.validate();
+        spec.resumeFrom.clear();
+        spec.scenarioName += " tiled x" + std::to_string(tile);
+        if (!exportLammps.empty()) base = gran::Simulation(spec.params);
+      }
+      if (!exportLammps.empty()) {
+        gran::LammpsOptions lo;
+        const double dtRun = base.params().dt;
+        lo.steps = steps >= 0 ? steps : (time >= 0 ? static_cast<long long>(std::llround(time / dtRun)) : 1000);
+        lo.thermoInterval = energyInterval;
+        gran::writeLammpsDeck(base, lo, exportLammps);
+        if (!quiet) std::cerr << "wrote LAMMPS deck to " << exportLammps << " (" << lo.steps << " steps; run it with "
+                              << exportLammps << "/run.sh [ranks])\n";
+        return 0;
       }
     }
     if (time >= 0 && steps >= 0) throw gran::ValidationError("--time and --steps: give only one");

@@ -134,7 +134,9 @@ LammpsDeck lammpsDeck(const Simulation& sim, const LammpsOptions& opt) {
   in << "timestep " << g17(p.dt) << "\n";
   // compute erotate/sphere assumes I = 2/5 m r^2; nve/sphere disc integrates I = 1/2 m r^2: rescale by 5/4.
   in << "compute etr flow ke\ncompute erot flow erotate/sphere\nvariable erot_disc equal c_erot*1.25\n";
-  const auto thermoEvery = std::max<std::int64_t>(1, std::llround(opt.thermoInterval / p.dt));
+  // At most one thermo line per run length (LAMMPS takes a 32-bit interval).
+  const double wanted = std::min(opt.thermoInterval / p.dt, static_cast<double>(std::max<std::int64_t>(1, opt.steps)));
+  const auto thermoEvery = std::max<std::int64_t>(1, std::llround(wanted));
   in << "thermo_style custom step time c_etr v_erot_disc\nthermo_modify norm no\nthermo " << thermoEvery << "\n";
   if (opt.profiles) {
     const auto nevery = std::max<std::int64_t>(1, std::llround(p.profile.sampleInterval / p.dt));
