@@ -181,3 +181,55 @@ TEST(StabilityLimit, SimulationEstimateForThePaperParameters) {
   EXPECT_LT(st.ratio, 1.0);
   EXPECT_NEAR(st.ratio, 5e-5 / st.dtMax, 1e-12);
 }
+
+// physics.md §2.4 on a real pile: 60 disks land on the smooth bed at alpha = 0 (paper parameters, lambda_max of
+// the settled pile ~3000 1/s). Each scheme survives below its lambda dt limit and blows up above it:
+// Gear-6 (0.163) at 1e-4 s fails; P(EC)^2 (0.947) at 2e-4 s survives, at 5e-4 s fails; Verlet (2) at 5e-4 s
+// survives.
+TEST(StabilityLimit, SettlingPileObeysEachSchemesLimit) {
+  struct Case {
+    Scheme scheme;
+    double dt;
+    bool stable;
+  };
+  for (const Case c : {Case{Scheme::Gear6, 1e-4, false}, Case{Scheme::Gear6PEC2, 2e-4, true},
+                       Case{Scheme::Gear6PEC2, 5e-4, false}, Case{Scheme::VelocityVerlet, 5e-4, true}}) {
+    SimParams p;
+    p.n = 60;
+    p.radius = 5;
+    p.length = 30 * p.radius;  // 13 columns, 5 rows: lands within ~3 s
+    p.angle = 0;
+    p.scheme = c.scheme;
+    p.dt = c.dt;
+    p.allowUnstableDt = true;
+    Simulation sim(p);
+    const auto r = sim.step(static_cast<std::int64_t>(std::llround(6.0 / c.dt)));
+    EXPECT_EQ(r.ok, c.stable) << toString(c.scheme) << " dt " << c.dt << ": " << r.message;
+    if (c.stable) {
+      EXPECT_GT(sim.contactCount(), 60) << toString(c.scheme);  // it did land
+      EXPECT_LT(sim.stability().ratio, 1.0) << toString(c.scheme);
+    }
+  }
+}
+
+// Free fall is exact for every scheme (Gear predicts quadratics exactly; Verlet integrates constant a exactly).
+TEST(FreeFallAllSchemes, ExactQuadratic) {
+  for (const Scheme s : {Scheme::Gear6, Scheme::Gear6PEC2, Scheme::VelocityVerlet}) {
+    SimParams p;
+    p.radius = 5;
+    p.bed.enabled = false;
+    p.length = 200;
+    p.dt = 0.01;
+    p.scheme = s;
+    p.angle = 30 * M_PI / 180;
+    p.particles = {ParticleInit{100, 1000, 2.0, 1.0, 0.5, 0, false}};
+    Simulation sim(p);
+    ASSERT_TRUE(sim.step(100).ok);
+    const double t = sim.time(), g = 9.81, a = p.angle;
+    const auto d = sim.particles();
+    EXPECT_NEAR(d.x[0], std::fmod(100 + 2 * t - 0.5 * g * std::sin(a) * t * t + 400, 200.0), 1e-9) << toString(s);
+    EXPECT_NEAR(d.z[0], 1000 + t - 0.5 * g * std::cos(a) * t * t, 1e-9) << toString(s);
+    EXPECT_NEAR(d.omega[0], 0.5, 1e-15) << toString(s);
+    EXPECT_NEAR(d.phi[0], 0.5 * t, 1e-12) << toString(s);
+  }
+}
