@@ -72,6 +72,25 @@ TEST(Determinism, SameSeedSameHashDifferentSeedDifferentHash) {
   EXPECT_EQ(a.stateHash(), e.stateHash());
 }
 
+// forces.cpp promises that the number of threads never changes a sum's order: 1 and 2 threads are bit-identical.
+TEST(Determinism, ThreadCountDoesNotChangeTheResult) {
+  SimParams p = smallPile(5);
+  p.n = 300;  // enough disks for several chunks per thread
+  p.length = 40 * p.radius;
+  Simulation one(p);
+  p.threads = 2;
+  Simulation two(p);
+  p.threads = 3;
+  Simulation three(p);
+  ASSERT_TRUE(one.step(12000).ok);
+  ASSERT_TRUE(two.step(12000).ok);
+  ASSERT_TRUE(three.step(12000).ok);
+  EXPECT_GT(one.contactCount(), 50);
+  EXPECT_EQ(one.stateHash(), two.stateHash());
+  EXPECT_EQ(one.stateHash(), three.stateHash());
+  EXPECT_EQ(one.energies().dissipated, two.energies().dissipated);
+}
+
 TEST(Checkpoint, RestoredRunContinuesBitForBit) {
   Simulation sim(smallPile(3));
   ASSERT_TRUE(sim.step(3000).ok);  // step k

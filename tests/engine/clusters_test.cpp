@@ -141,3 +141,22 @@ TEST(ClusterRule, PersistenceIsATimeNotAStepCount) {
   EXPECT_TRUE(bondedAt(sim, 8000));
   EXPECT_NEAR(sim.time(), 5.0, 1e-12);
 }
+
+// physics.md §1.8: checking only every m steps makes a bond late by at most m dt (here m = 10).
+TEST(ClusterRule, CheckIntervalDelaysBondsByAtMostOneInterval) {
+  SimParams p = base();
+  p.cluster.checkInterval = 1e-2;
+  p.particles = {disk(50, 100, 0.3), disk(50 + 2.1 * kR, 100, 0.3)};
+  Simulation sim(p);
+  EXPECT_FALSE(bondedAt(sim, 4999));
+  EXPECT_TRUE(bondedAt(sim, 5010));
+  std::int64_t first = -1;
+  Simulation again(p);
+  ASSERT_TRUE(again.step(4990).ok);
+  for (int k = 0; k < 30 && first < 0; ++k) {
+    ASSERT_TRUE(again.step(1).ok);
+    if (again.clusters().bondedPairs > 0) first = again.stepCount();
+  }
+  EXPECT_GE(first, 5000);
+  EXPECT_LE(first, 5010);
+}
