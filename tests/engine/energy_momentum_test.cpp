@@ -79,6 +79,9 @@ TEST(EnergyBalance, DissipationAccountsForTheLostEnergy) {
   std::cout << "[ measured ] |E_mech + W - E_mech(0)| max " << worst << " J, W = " << wEnd << " J\n";
   RecordProperty("max_abs_balance_error_J", std::to_string(worst));
   ASSERT_GT(wEnd, 1000.0);  // the landing dissipated most of the fall energy (~ n M g * 20 m)
+  int wrapped = 0;  // the unwrapped x of M g x sin(alpha) was exercised: disks crossed the seam
+  for (const auto w : sim.impl().s.wraps) wrapped += w != 0;
+  EXPECT_GT(wrapped, 0);
   EXPECT_LT(worst, 1e-3 * wEnd);
 }
 
