@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "ui/charts_panel.hpp"
 
+#include <QApplication>
 #include <QChart>
 #include <QChartView>
 #include <QGridLayout>
@@ -22,16 +23,18 @@ ChartsPanel::ChartsPanel(SimController* c, QWidget* parent) : QWidget(parent), m
                        {"E_tr (translational)", "E_rot (rotational)"});
   m_density = makeChart("Density (Figs. 5, 9, 14)", "h [m] (from the bed-centre line)", "area fraction [-]",
                         {"density"});
-  m_velocity = makeChart("Mean horizontal velocity (Figs. 6, 10, 15)", "h [m]",
-                         "\xe2\x9f\xa8v_x\xe2\x9f\xa9 [m/s] (negative = down-slope)", {"mean v_x"});
-  m_cluster = makeChart("Cluster density (Figs. 7, 11, 16)", "h [m]", "c(h) = in clusters / all [-]",
+  // The paper's sign convention: the flow goes toward -x, so down-slope velocities are negative.
+  m_velocity = makeChart("Mean horizontal velocity (Figs. 6, 10, 15)",
+                         "h [m]      (v_x < 0: down-slope, as in the paper)", "\xe2\x9f\xa8v_x\xe2\x9f\xa9 [m/s]",
+                         {"mean v_x"});
+  m_cluster = makeChart("Cluster density: in clusters / all (Figs. 7, 11, 16)", "h [m]", "c(h) [-]",
                         {"cluster density"});
   m_plots = {{"energy", nullptr}, {"density", nullptr}, {"velocity", nullptr}, {"clusters", nullptr}};
   Chart* charts[] = {&m_energy, &m_density, &m_velocity, &m_cluster};
   for (int i = 0; i < 4; ++i) {
     auto* v = new QChartView(charts[i]->chart, this);
     v->setRenderHint(QPainter::Antialiasing);
-    v->setMinimumSize(260, 180);
+    v->setMinimumSize(260, 200);
     v->setAccessibleName(charts[i]->chart->title());
     m_plots[i].view = v;
     grid->addWidget(v, i / 2, i % 2);
@@ -51,6 +54,7 @@ ChartsPanel::Chart ChartsPanel::makeChart(const QString& title, const QString& x
   c.y = new QValueAxis;
   c.x->setTitleText(xTitle);
   c.y->setTitleText(yTitle);
+
   c.chart->addAxis(c.x, Qt::AlignBottom);
   c.chart->addAxis(c.y, Qt::AlignLeft);
   for (const auto& n : names) {
@@ -59,24 +63,39 @@ ChartsPanel::Chart ChartsPanel::makeChart(const QString& title, const QString& x
     c.chart->addSeries(s);
     s->attachAxis(c.x);
     s->attachAxis(c.y);
-    QPen pen = s->pen();
-    pen.setWidthF(2.0);
-    s->setPen(pen);
     c.series.push_back(s);
   }
   c.chart->legend()->setVisible(names.size() > 1);
-  c.chart->legend()->setAlignment(Qt::AlignTop);
+  c.chart->legend()->setAlignment(Qt::AlignRight);
+  styleChart(c);
   return c;
+}
+
+void ChartsPanel::styleChart(Chart& c) {
+  // Small axis fonts: four charts share a dock, and Qt Charts elides labels that do not fit.
+  QFont f = QApplication::font();
+  f.setPointSizeF(std::max(7.0, f.pointSizeF() * 0.8));
+  for (QValueAxis* a : {c.x, c.y}) {
+    a->setTitleFont(f);
+    a->setLabelsFont(f);
+    a->setLabelFormat("%.3g");
+    a->setTickCount(5);
+  }
+  QFont tf = c.chart->titleFont();
+  tf.setPointSizeF(std::max(7.5, f.pointSizeF() * 1.05));
+  c.chart->setTitleFont(tf);
+  c.chart->legend()->setFont(f);
+  for (auto* s : c.series) {
+    QPen pen = s->pen();
+    pen.setWidthF(2.0);
+    s->setPen(pen);
+  }
 }
 
 void ChartsPanel::setDark(bool dark) {
   for (Chart* c : {&m_energy, &m_density, &m_velocity, &m_cluster}) {
     c->chart->setTheme(dark ? QChart::ChartThemeDark : QChart::ChartThemeLight);
-    for (auto* s : c->series) {
-      QPen pen = s->pen();
-      pen.setWidthF(2.0);
-      s->setPen(pen);
-    }
+    styleChart(*c);  // a theme resets fonts and pens
   }
 }
 

@@ -45,6 +45,7 @@ private:
   };
   Chart makeChart(const QString& title, const QString& xTitle, const QString& yTitle, const QStringList& names);
   static void fitAxes(Chart& c, bool includeZeroY);
+  static void styleChart(Chart& c);
 
   SimController* m_controller;
   QTimer m_timer;

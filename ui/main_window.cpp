@@ -17,6 +17,7 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPainter>
 #include <QPushButton>
 #include <QScreen>
 #include <QScrollArea>
@@ -626,7 +627,14 @@ void MainWindow::startScript(std::int64_t steps, const QString& path) {
       m_charts->refresh();
       m_viewport->update();
       QApplication::processEvents();
-      const QImage img = grab().toImage();
+      // QWidget::grab() of the window does not include what QPainter drew on the GL view in Qt 6.4, so
+      // the view's own framebuffer is composited in at its place.
+      QImage img = grab().toImage();
+      {
+        QPainter p(&img);
+        const QPoint at = m_viewport->mapTo(this, QPoint(0, 0));
+        p.drawImage(QRect(at, m_viewport->size()), m_viewport->grabFramebuffer());
+      }
       gran::Metadata meta;
       if (auto s = m_controller->side()) meta = s->provenance;
       const QString err = Exporter::write(path, pngBytes(img, meta));

@@ -149,7 +149,7 @@ void paintOverlays(QPainter& p, QSizeF size, const ViewTransform& t, const Insta
     const QString s = QString("t = %1 s   step %2   L = %3 m (periodic; faded: neighbouring periods)   bold: in a cluster")
                           .arg(QString::number(f.time, 'f', 3))
                           .arg(f.step)
-                          .arg(num(f.length));
+                          .arg(QString::number(f.length, 'f', 0));
     p.setPen(o.foreground);
     p.drawText(QPointF(m, m + fm.ascent()), s);
   }

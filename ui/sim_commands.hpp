@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <variant>
 
@@ -26,7 +27,8 @@ struct Pause {};
 struct Resume {};
 struct StepN { std::int64_t n; };  ///< run n more steps, then pause (works whether running or paused)
 /// Build a new Simulation from params (on the sim thread). Empty name: rebuild the last applied scenario.
-struct Reset { std::shared_ptr<const gran::SimParams> params; std::string name; bool run = true; };
+/// run: whether the new run starts running; nullopt keeps the current state (as it is when applied).
+struct Reset { std::shared_ptr<const gran::SimParams> params; std::string name; std::optional<bool> run; };
 /// Continue from a simulation built elsewhere (a loaded checkpoint).
 struct Replace { std::shared_ptr<gran::Simulation> sim; std::string name; };
 struct SetSpeed { SpeedMode mode; double factor; };

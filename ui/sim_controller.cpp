@@ -172,8 +172,9 @@ void SimController::run(std::stop_token st) {
               w.sim.emplace(std::move(fresh));
               w.baseParams = p;
               if (!x.name.empty()) w.name = x.name;
+              const bool run = x.run.value_or(w.running);
               replaced();
-              notifyRunning(x.run);
+              notifyRunning(run);
             } else if constexpr (std::is_same_v<T, cmd::Replace>) {
               w.sim.emplace(std::move(*x.sim));
               w.baseParams = w.sim->params();

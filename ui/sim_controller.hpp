@@ -55,7 +55,7 @@ public:
   void resume() { post(cmd::Resume{}); }
   void togglePause() { isRunning() ? pause() : resume(); }
   void stepN(std::int64_t n) { post(cmd::StepN{n}); }
-  void reset() { post(cmd::Reset{nullptr, {}, isRunning()}); }
+  void reset() { post(cmd::Reset{nullptr, {}, std::nullopt}); }
   void setSpeed(SpeedMode mode, double factor) { post(cmd::SetSpeed{mode, factor}); }
   void setTimeStep(double dt, bool allowUnstable) { post(cmd::SetDt{dt, allowUnstable}); }
   void setLiveParams(const gran::ContactParams& c, const gran::ClusterParams& cl) { post(cmd::SetLive{c, cl}); }

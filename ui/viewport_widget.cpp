@@ -3,6 +3,7 @@
 
 #include <QMouseEvent>
 #include <QOpenGLContext>
+#include <QOpenGLFunctions>
 #include <QPainter>
 #include <QSurfaceFormat>
 #include <QWheelEvent>
@@ -124,22 +125,32 @@ void ViewportWidget::paintGL() {
   }
 
   if (m_glFailed || !m_frame) {
-    QPainter p(this);
-    if (m_frame) {
-      paintScene(p, sz, t, m_instances, m_bed, *m_frame, m_options);
-    } else {
-      p.fillRect(rect(), m_options.background);
-      p.setPen(m_options.foreground);
-      p.drawText(rect(), Qt::AlignCenter, "Building the simulation\xe2\x80\xa6");
+    // Same raster detour as the overlays (see below).
+    QImage img((sz * devicePixelRatioF()).toSize(), QImage::Format_ARGB32_Premultiplied);
+    img.setDevicePixelRatio(devicePixelRatioF());
+    {
+      QPainter ip(&img);
+      if (m_frame) {
+        paintScene(ip, sz, t, m_instances, m_bed, *m_frame, m_options);
+      } else {
+        ip.fillRect(QRectF(QPointF(0, 0), sz), m_options.background);
+        ip.setPen(m_options.foreground);
+        ip.drawText(QRectF(QPointF(0, 0), sz), Qt::AlignCenter, "Building the simulation\xe2\x80\xa6");
+      }
     }
+    QPainter p(this);
+    p.drawImage(QPointF(0, 0), img);
     return;
   }
 
   const QColor bg = m_options.background;
-  glClearColor(bg.redF(), bg.greenF(), bg.blueF(), 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT);
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  QOpenGLFunctions* gl = context()->functions();
+  gl->glClearColor(bg.redF(), bg.greenF(), bg.blueF(), 1.0f);
+  gl->glClear(GL_COLOR_BUFFER_BIT);
+  gl->glEnable(GL_BLEND);
+  // Colour blends normally; destination alpha stays 1 so the composited widget is opaque (faint ghosts
+  // would otherwise punch translucent holes that the compositor shows as dark).
+  gl->glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   const QMatrix4x4 clip = t.clipMatrix(sz);
   const float mpp = float(1.0 / (t.scale * devicePixelRatioF()));
   const float L = float(m_frame->length);
@@ -151,12 +162,24 @@ void ViewportWidget::paintGL() {
   }
   m_renderer.draw(DiskRenderer::Bed, clip, mpp, 0.f, 1.f);
   m_renderer.draw(DiskRenderer::Mobile, clip, mpp, 0.f, 1.f);
-  glDisable(GL_BLEND);
+  gl->glDisable(GL_BLEND);
 
+  // Overlays are painted with the raster engine into an image, then drawn as one texture. Text drawn
+  // straight onto the GL surface would put GL glyph caches into font engines shared with Qt Charts, which
+  // Qt 6.4 destroys after the GL context at exit (crash in QOpenGLTextureGlyphCache).
+  const qreal dpr = devicePixelRatioF();
+  const QSize px = (sz * dpr).toSize();
+  if (m_overlay.size() != px) m_overlay = QImage(px, QImage::Format_ARGB32_Premultiplied);
+  m_overlay.setDevicePixelRatio(dpr);
+  m_overlay.fill(Qt::transparent);
+  {
+    QPainter op(&m_overlay);
+    op.setRenderHint(QPainter::Antialiasing);
+    if (m_options.seams) paintSeams(op, sz, t, *m_frame, m_options);
+    paintOverlays(op, sz, t, m_instances, *m_frame, m_options);
+  }
   QPainter p(this);
-  p.setRenderHint(QPainter::Antialiasing);
-  if (m_options.seams) paintSeams(p, sz, t, *m_frame, m_options);
-  paintOverlays(p, sz, t, m_instances, *m_frame, m_options);
+  p.drawImage(QPointF(0, 0), m_overlay);
 }
 
 void ViewportWidget::mousePressEvent(QMouseEvent* e) {

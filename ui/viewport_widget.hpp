@@ -6,6 +6,7 @@
 #pragma once
 
 #include <QElapsedTimer>
+#include <QImage>
 #include <QOpenGLWidget>
 #include <QTimer>
 
@@ -80,6 +81,7 @@ private:
   bool m_autoFit = true;  // until the user pans or zooms, follow the pile
   QPoint m_lastMouse;
   bool m_dragging = false;
+  QImage m_overlay;  // scale bar, colour bar, legend, seams (raster-painted, see paintGL)
   QElapsedTimer m_fpsClock;
   int m_fpsCount = 0;
   double m_fps = 0;
