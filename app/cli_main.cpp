@@ -12,6 +12,7 @@
 #include "gran/io.hpp"
 #include "gran/lammps.hpp"
 #include "gran/tile.hpp"
+#include "gran/trajectory.hpp"
 #include "gran/presets.hpp"
 #include "gran/runner.hpp"
 #include "gran/scenario.hpp"
@@ -96,6 +97,16 @@ int main(int argc, char** argv) {
   app.add_option("--bin-width", binWidth, "profile bin width [R]");
   app.add_option("--window", window, "profile averaging window [s]");
   app.add_flag("--no-checkpoint", noCheckpoint, "do not write checkpoint.chk");
+  long long dumpEvery = 0;
+  std::vector<std::string> dumpFormats;
+  std::string importLammps;
+  app.add_option("--dump-every", dumpEvery, "write a trajectory frame every K steps (0: none)")->check(CLI::NonNegativeNumber);
+  app.add_option("--dump-format", dumpFormats, "trajectory formats: xyz (OVITO), lammps (dump custom), vtp (ParaView)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"xyz", "lammps", "dump", "vtp", "vtk"}));
+  app.add_option("--import-lammps", importLammps,
+                 "start from a 2D LAMMPS data file (atom_style sphere; type 1 mobile, other types fixed); physics "
+                 "parameters come from --preset/--scenario");
   int tile = 1;
   std::string exportLammps;
   app.add_option("--tile", tile, "replicate the starting state K times along the chute (same depth, K x longer)")
@@ -132,6 +143,13 @@ int main(int argc, char** argv) {
       if (scenarioPath.empty() && presetName.empty()) presetName = "demo";
       gran::SimParams p = scenarioPath.empty() ? gran::preset(presetName) : gran::loadScenario(scenarioPath);
       spec.scenarioName = scenarioPath.empty() ? presetName : scenarioPath;
+      if (!importLammps.empty()) {
+        const auto imported = gran::importLammpsData(importLammps, p);
+        p = imported.params;
+        spec.scenarioName += " + " + importLammps;
+        if (!quiet)
+          for (const auto& note : imported.notes) std::cerr << "import: " << note << "\n";
+      }
       if (angle) p.angle = *angle * M_PI / 180.0;
       if (bed) p.bed.roughness = *bed == "rough" ? 1.0 : 0.0;
       if (roughness) p.bed.roughness = *roughness;
@@ -199,6 +217,8 @@ int main(int argc, char** argv) {
     spec.energyInterval = energyInterval;
     spec.profileTimes = profileAt;
     spec.writeCheckpoint = !noCheckpoint;
+    spec.dumpEvery = dumpEvery;
+    spec.dumpFormats = dumpFormats;
     const bool tty = ::isatty(STDERR_FILENO);
     auto outcome = gran::runBatch(spec, quiet ? std::function<void(const gran::RunProgress&)>{}
                                               : [tty](const gran::RunProgress& p) { progressBar(p, tty); });

@@ -20,6 +20,8 @@ PACKAGES=(
   librsvg2-bin
   # GUI tests and screenshots run under a virtual X server
   xvfb xauth
+  # cross-validation against LAMMPS, and running exported decks with MPI
+  lammps openmpi-bin
 )
 
 SUDO=""

@@ -2,6 +2,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 add_subdirectory(engine)
+add_subdirectory(interop)
 if(GRAN_BUILD_GUI)
   add_subdirectory(ui)
 endif()

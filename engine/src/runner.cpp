@@ -6,12 +6,14 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <sstream>
 
 #include "gran/io.hpp"
 #include "gran/profiles.hpp"
 #include "gran/scenario.hpp"
 #include "gran/simulation.hpp"
+#include "gran/trajectory.hpp"
 
 namespace gran {
 namespace {
@@ -70,6 +72,15 @@ RunOutcome runBatch(const RunSpec& spec, const std::function<void(const RunProgr
                        ProfileAccumulator(binW)});
   }
 
+  if (spec.dumpEvery < 0) throw ValidationError("--dump-every must be >= 0 steps");
+  std::unique_ptr<TrajectoryWriter> traj;
+  if (spec.dumpEvery > 0) {
+    std::vector<TrajectoryFormat> formats;
+    for (const auto& f : spec.dumpFormats) formats.push_back(parseTrajectoryFormat(f));
+    if (formats.empty()) formats.push_back(TrajectoryFormat::Xyz);
+    traj = std::make_unique<TrajectoryWriter>(spec.outDir, formats);
+    traj->write(sim);
+  }
   std::vector<EnergySample> energy;
   auto sampleEnergy = [&] {
     const Energies e = sim.energies();
@@ -91,6 +102,7 @@ RunOutcome runBatch(const RunSpec& spec, const std::function<void(const RunProgr
     // Step to the next sampling event.
     const std::int64_t s = sim.stepCount();
     std::int64_t next = std::min(end, (s / energyEvery + 1) * energyEvery);
+    if (traj) next = std::min(next, (s / spec.dumpEvery + 1) * spec.dumpEvery);
     for (const auto& w : windows) {
       if (s < w.begin) next = std::min(next, w.begin);
       else if (s < w.end) next = std::min(next, w.begin + ((s - w.begin) / sampleEvery + 1) * sampleEvery);
@@ -104,6 +116,7 @@ RunOutcome runBatch(const RunSpec& spec, const std::function<void(const RunProgr
     }
     if (sim.stepCount() % energyEvery == 0 || sim.stepCount() == end) sampleEnergy();
     sampleProfiles();
+    if (traj && sim.stepCount() % spec.dumpEvery == 0) traj->write(sim);
     const auto now = std::chrono::steady_clock::now();
     if (progress && (now - lastReport > std::chrono::milliseconds(250) || sim.stepCount() == end)) {
       lastReport = now;
@@ -129,6 +142,8 @@ RunOutcome runBatch(const RunSpec& spec, const std::function<void(const RunProgr
     writeFileAtomic(dir + w.file, profileCsv(w.acc.average(), meta, p.radius));
     out.files.push_back(dir + w.file);
   }
+  if (traj)
+    for (const auto& f : traj->close()) out.files.push_back(f);
   if (spec.writeCheckpoint) {
     saveCheckpoint(sim, dir + "checkpoint.chk");
     out.files.push_back(dir + "checkpoint.chk");

@@ -446,10 +446,17 @@ void Simulation::setTimeStep(double dt, bool allowUnstable) {
   Impl& m = *m_impl;
   if (!std::isfinite(dt) || dt <= 0 || dt > 10)
     throw ValidationError("dt = " + fmt(dt) + " is out of range: allowed (0, 10] s");
-  const double old = m.s.dt;
+  // dt_max depends on the contacts and the scheme, not on dt: check before touching the state, so a refused
+  // change leaves it bit-identical.
+  const Stability st = m.stability();
+  if (dt > st.dtMax && !allowUnstable)
+    throw ValidationError("dt = " + fmt(dt) + " s is above the stability estimate dt_max = " + fmt(st.dtMax) +
+                          " s (dt/dt_max = " + fmt(dt / st.dtMax) + "): use dt <= " + fmt(0.9 * st.dtMax) +
+                          " s or allow an unstable dt explicitly");
+  auto& s = m.s;
+  const double old = s.dt;
   m.p.dt = dt;
   m.p.allowUnstableDt = allowUnstable;
-  auto& s = m.s;
   // Nordsieck values scale as dt^k (physics.md §3.1).
   const double q = dt / old;
   double f = 1;
@@ -464,14 +471,6 @@ void Simulation::setTimeStep(double dt, bool allowUnstable) {
   s.stepBase = s.step;
   s.dt = dt;
   m.refreshVelocities();
-  const Stability st = m.stability();
-  if (st.ratio > 1.0 && !allowUnstable) {
-    setTimeStep(old, true);  // undo
-    m.p.allowUnstableDt = false;
-    throw ValidationError("dt = " + fmt(dt) + " s is above the stability estimate dt_max = " + fmt(st.dtMax) +
-                          " s (dt/dt_max = " + fmt(st.ratio) + "): use dt <= " + fmt(0.9 * st.dtMax) +
-                          " s or allow an unstable dt explicitly");
-  }
   m.good = m.s;
   m.energyHistory.clear();
 }

@@ -22,6 +22,8 @@ struct RunSpec {
   double energyInterval = 0.01;         ///< sampling interval of energy.csv [s]
   std::vector<double> profileTimes;     ///< extra profiles centred on these times [s] (window = profile.window)
   bool writeCheckpoint = true;
+  std::int64_t dumpEvery = 0;               ///< write a trajectory frame every this many steps (0 = none)
+  std::vector<std::string> dumpFormats;     ///< "xyz", "lammps", "vtp" (gran/trajectory.hpp)
 };
 
 struct RunProgress {
