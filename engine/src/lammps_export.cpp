@@ -147,6 +147,7 @@ LammpsDeck lammpsDeck(const Simulation& sim, const LammpsOptions& opt) {
        << " bins density/number vx file profile.chunk\n";
   }
   in << "run " << opt.steps << "\n";
+  in << "# The final state, readable by chute-cli --import-lammps (docs/SCALING.md)\nwrite_data final.data\n";
   deck.input = in.str();
 
   deck.runSh =

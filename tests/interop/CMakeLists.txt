@@ -5,3 +5,4 @@ add_executable(interop_tests trajectory_readback_test.cpp lammps_crosscheck_test
 target_include_directories(interop_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 target_link_libraries(interop_tests PRIVATE gran::engine GTest::gtest_main)
 gtest_discover_tests(interop_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+add_test(NAME lammps_deck_runs_on_1_and_2_ranks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/deck_ranks_test.sh $<TARGET_FILE:chute_cli>)
