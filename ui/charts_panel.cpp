@@ -24,8 +24,9 @@ ChartsPanel::ChartsPanel(SimController* c, QWidget* parent) : QWidget(parent), m
   m_density = makeChart("Density (Figs. 5, 9, 14)", "h [m] (from the bed-centre line)", "area fraction [-]",
                         {"density"});
   // The paper's sign convention: the flow goes toward -x, so down-slope velocities are negative.
+  // (Axis titles are rich text: "<" must be escaped.)
   m_velocity = makeChart("Mean horizontal velocity (Figs. 6, 10, 15)",
-                         "h [m]      (v_x < 0: down-slope, as in the paper)", "\xe2\x9f\xa8v_x\xe2\x9f\xa9 [m/s]",
+                         "h [m]      (v_x &lt; 0: down-slope, as in the paper)", "\xe2\x9f\xa8v_x\xe2\x9f\xa9 [m/s]",
                          {"mean v_x"});
   m_cluster = makeChart("Cluster density: in clusters / all (Figs. 7, 11, 16)", "h [m]", "c(h) [-]",
                         {"cluster density"});

@@ -54,6 +54,9 @@ QString fmt(double v, int prec = 4) { return QString::number(v, 'g', prec); }
 MainWindow::MainWindow(const AppOptions& options, QWidget* parent)
     : QMainWindow(parent), m_options(options), m_controller(std::make_unique<SimController>()) {
   initChuteResources();
+  // Scripted runs start paused (the script steps exactly N) and never overwrite the user's settings.
+  m_scripted = !options.screenshot.isEmpty();
+  m_startRunning = !m_scripted && !options.paused;
   setWindowTitle("Chute \xe2\x80\x94 granular flow down an inclined chute");
   setWindowIcon(QIcon(":/chute/chute.svg"));
   setObjectName("MainWindow");
@@ -136,11 +139,14 @@ MainWindow::MainWindow(const AppOptions& options, QWidget* parent)
     const QStringList modes{"plain", "speed", "cluster", "spin"};
     setColorMode(ColorMode(modes.indexOf(options.color)));
   }
-  if (options.tilted) m_tilted->setChecked(true);
+  if (options.tilted) {
+    m_tilted->setChecked(true);
+    m_viewport->setTilted(true);
+  }
   if (!options.theme.isEmpty()) setTheme(themeFromString(options.theme));
   if (options.size.isValid()) resize(options.size);
   if (!options.screenshot.isEmpty()) startScript(std::max<std::int64_t>(0, options.steps), options.screenshot);
-  else if (options.paused) m_controller->pause();
+
 }
 
 MainWindow::~MainWindow() {
@@ -464,8 +470,9 @@ void MainWindow::loadPreset(const QString& name) {
     gran::SimParams p = gran::preset(name.toStdString());
     if (m_options.seed) p.seed = *m_options.seed;
     m_scenarioName = name;
-    m_controller->start(p, name.toStdString(), true);
-    QSettings().setValue("lastScenario", "preset:" + name);
+    m_controller->start(p, name.toStdString(), m_startRunning);
+    m_startRunning = true;  // only the first run honours --paused / scripted mode
+    if (!m_scripted) QSettings().setValue("lastScenario", "preset:" + name);
     statusBar()->showMessage("Preset: " + name, 4000);
   } catch (const std::exception& e) {
     report("Preset", QString::fromStdString(e.what()), {});
@@ -478,12 +485,15 @@ QString MainWindow::openScenario(const QString& path) {
     if (m_options.seed) p.seed = *m_options.seed;
     p.validate();
     m_scenarioName = QFileInfo(path).fileName();
-    m_controller->start(p, path.toStdString(), true);
+    m_controller->start(p, path.toStdString(), m_startRunning);
+    m_startRunning = true;
   } catch (const std::exception& e) {
     return QString::fromStdString(e.what());
   }
-  addRecent(path);
-  QSettings().setValue("lastScenario", path);
+  if (!m_scripted) {
+    addRecent(path);
+    QSettings().setValue("lastScenario", path);
+  }
   return {};
 }
 
@@ -541,6 +551,7 @@ void MainWindow::applyViewStyle() {
   s.sticks = m_sticks->isChecked();
   s.boldClusters = m_bold->isChecked();
   m_viewport->setViewStyle(s);
+  if (m_scripted) return;
   QSettings st;
   st.setValue("view/color", int(s.mode));
   st.setValue("view/map", int(s.map));
@@ -560,7 +571,7 @@ void MainWindow::setTheme(Theme t) {
   m_viewport->setSceneOptions(o);
   m_charts->setDark(t == Theme::Dark);
   m_banner->setStyleSheet(t == Theme::Dark ? "background: #5a2a10; color: #ffe6d0;" : "background: #fce8d8; color: #5a2000;");
-  QSettings().setValue("theme", toString(t));
+  if (!m_scripted) QSettings().setValue("theme", toString(t));
 }
 
 void MainWindow::togglePresentation(bool on) {
@@ -585,14 +596,15 @@ void MainWindow::togglePresentation(bool on) {
 }
 
 void MainWindow::restoreSettings() {
+  // Scripted runs (tests, docs screenshots) are reproducible: they ignore the remembered look.
   QSettings s;
-  if (!restoreGeometry(s.value("geometry").toByteArray())) {
+  if (m_scripted || !restoreGeometry(s.value("geometry").toByteArray())) {
     const QRect avail = screen() ? screen()->availableGeometry() : QRect(0, 0, 1400, 900);
     resize(std::min(1400, avail.width() - 40), std::min(900, avail.height() - 40));
   }
-  restoreState(s.value("windowState").toByteArray());
-  setTheme(themeFromString(s.value("theme", "light").toString()));
-  const int c = s.value("view/color", 0).toInt(), m = s.value("view/map", 0).toInt();
+  if (!m_scripted) restoreState(s.value("windowState").toByteArray());
+  setTheme(m_scripted ? Theme::Light : themeFromString(s.value("theme", "light").toString()));
+  const int c = m_scripted ? 0 : s.value("view/color", 0).toInt(), m = m_scripted ? 0 : s.value("view/map", 0).toInt();
   if (c >= 0 && c < 4) m_colorGroup->actions().at(c)->setChecked(true);
   if (m >= 0 && m < 2) m_mapGroup->actions().at(m)->setChecked(true);
   applyViewStyle();
@@ -611,8 +623,6 @@ void MainWindow::closeEvent(QCloseEvent* e) {
 void MainWindow::startScript(std::int64_t steps, const QString& path) {
   // Scripted mode (tests, docs): run N steps as fast as possible, let the view draw that frame, save a
   // screenshot of the whole window, exit 0 (1 if the file cannot be written or the run blew up).
-  m_scripted = true;
-  m_controller->pause();
   m_controller->stepN(steps);
   auto* poll = new QTimer(this);
   auto blown = std::make_shared<bool>(false);

@@ -87,6 +87,7 @@ private:
   QByteArray m_stateBeforePresentation;
   double m_fontBeforePresentation = 0;
   bool m_scripted = false;
+  bool m_startRunning = true;
 };
 
 }  // namespace ui
