@@ -261,7 +261,7 @@ void evaluate(ScenarioRun& run, const Options& opt, const ScenarioRun* smoothRef
     auto it = run.snapshots.find(t * f);
     return it == run.snapshots.end() ? nullptr : &it->second;
   };
-  const std::string blown = run.ok ? "" : " (the run stopped at t = " + fmt(run.tEnd) + " s: " + run.message + ")";
+  const std::string blown = run.ok ? "" : " (the run stopped at t = " + fmt(run.tEnd) + " s)";
   auto& out = run.results;
   switch (run.info.id) {
     case ScenarioId::Smooth20: {
@@ -330,9 +330,14 @@ void evaluate(ScenarioRun& run, const Options& opt, const ScenarioRun* smoothRef
       break;
     }
   }
+  // A run that blew up shows nothing of the paper: no verdicts from its remains (the message is in
+  // criteria.json and in the report).
   if (!run.ok)
-    for (auto& r : out)
-      if (r.reason.find("stopped at") == std::string::npos) r.reason += blown;
+    for (auto& r : out) {
+      r.verdict = Verdict::NotApplicable;
+      r.reason = "not evaluated: the run blew up at t = " + fmt(run.tEnd) + " s (dt/dt_max = " +
+                 fmt(run.dtOverDtMax, 3) + ")";
+    }
 }
 
 }  // namespace
@@ -517,7 +522,9 @@ std::string plotSvg(const Plot& pl) {
     if (m.vertical && m.value >= x0 && m.value <= x1) {
       o << "<line x1=\"" << X(m.value) << "\" y1=\"" << mt << "\" x2=\"" << X(m.value) << "\" y2=\"" << mt + ph
         << "\" stroke=\"" << m.color << "\" stroke-dasharray=\"5,4\"/>\n";
-      o << "<text x=\"" << X(m.value) + 4 << "\" y=\"" << labelY << "\" font-size=\"11\" fill=\"" << m.color << "\">"
+      const bool right = X(m.value) > ml + 0.75 * pw;
+      o << "<text x=\"" << X(m.value) + (right ? -4 : 4) << "\" y=\"" << labelY << "\" font-size=\"11\""
+        << (right ? " text-anchor=\"end\"" : "") << " fill=\"" << m.color << "\">"
         << xmlEscape(m.label) << "</text>\n";
     } else if (!m.vertical && m.value >= y0 && m.value <= y1) {
       o << "<line x1=\"" << ml << "\" y1=\"" << Y(m.value) << "\" x2=\"" << ml + pw << "\" y2=\"" << Y(m.value)
@@ -738,6 +745,11 @@ std::vector<std::string> writeFigure(const FigureInfo& fig, const ScenarioRun& r
         }
       };
       pick(p, main);
+      double hTop = 0;
+      for (std::size_t i = 0; i < p.h.size(); ++i)
+        if (i < p.count.size() && p.count[i] > 0) hTop = std::max(hTop, p.h[i] / R);
+      pl.xMin = 0;
+      pl.xMax = std::ceil(hTop + 2);
       main.label = "t = " + fmt(s.snap.time, 4) + " s";
       pl.series.push_back(main);
       // Comparison curves the captions refer to.

@@ -268,3 +268,16 @@ TEST(ReproductionScenario, RoughBedShortRun) {
   const auto k8 = criteria::k8Rotation(r.e);
   EXPECT_LT(k8.value("mean_ratio"), 0.04) << k8.reason;
 }
+
+TEST(ReproductionScenario, ThePapersTimeStepIsRefusedAndBlowsUpWhenForced) {
+  repro::Options o;
+  o.dt = 1e-3;  // the paper's printed dt: 18x the Gear-6 damping limit (physics.md §2.4)
+  EXPECT_THROW(repro::runScenario(repro::ScenarioId::Steady10, o), ValidationError);  // refused before stepping
+  o.allowUnstableDt = true;
+  o.quick = true;
+  o.images = false;
+  const repro::ScenarioRun run = repro::runScenario(repro::ScenarioId::Steady10, o);
+  EXPECT_FALSE(run.ok);
+  EXPECT_LT(run.tEnd, 2.0) << run.message;  // at the first contacts with the bed
+  EXPECT_NE(run.message.find("dt"), std::string::npos) << run.message;
+}
