@@ -4,6 +4,7 @@
 #include "gran/scenario.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -231,14 +232,30 @@ std::string scenarioToJson(const SimParams& p, int indent) {
                   {"window", p.profile.window},
                   {"sample_interval", p.profile.sampleInterval}};
   j["seed"] = p.seed;
-  if (!p.particles.empty()) {
-    json arr = json::array();
-    for (const auto& q : p.particles)
-      arr.push_back({{"x", q.x}, {"z", q.z}, {"vx", q.vx}, {"vz", q.vz}, {"omega", q.omega}, {"radius", q.radius},
-                     {"fixed", q.fixed}});
-    j["particles"] = arr;
+  std::string text = j.dump(indent);
+  if (p.particles.empty()) return text;
+  // The particle list is written directly, one compact object per line: a JSON DOM of a million particles
+  // would take about a gigabyte.
+  std::string arr = indent >= 0 ? ",\n" + std::string(static_cast<std::size_t>(indent), ' ') + "\"particles\": [\n"
+                                : std::string(",\"particles\":[");
+  arr.reserve(arr.size() + p.particles.size() * 120);
+  char buf[320];
+  for (std::size_t i = 0; i < p.particles.size(); ++i) {
+    const auto& q = p.particles[i];
+    std::snprintf(buf, sizeof buf,
+                  "%s{\"x\": %.17g, \"z\": %.17g, \"vx\": %.17g, \"vz\": %.17g, \"omega\": %.17g, \"radius\": "
+                  "%.17g, \"fixed\": %s}%s",
+                  indent >= 0 ? std::string(static_cast<std::size_t>(2 * indent), ' ').c_str() : "", q.x, q.z, q.vx,
+                  q.vz, q.omega, q.radius, q.fixed ? "true" : "false",
+                  i + 1 < p.particles.size() ? (indent >= 0 ? ",\n" : ",") : (indent >= 0 ? "\n" : ""));
+    arr += buf;
   }
-  return j.dump(indent);
+  arr += indent >= 0 ? std::string(static_cast<std::size_t>(indent), ' ') + "]\n}" : "]}";
+  const auto close = text.rfind('}');
+  // Drop the closing brace (and the newline before it when indented), then append the array and the brace.
+  std::size_t cut = close;
+  while (cut > 0 && (text[cut - 1] == '\n' || text[cut - 1] == ' ')) --cut;
+  return text.substr(0, cut) + arr;
 }
 
 }  // namespace gran

@@ -110,7 +110,12 @@ std::vector<unsigned char> Simulation::serialize() const {
   const Impl& m = *m_impl;
   Writer w;
   w.pod(kStateVersion);
-  w.str(scenarioToJson(m.p, -1));
+  // The explicit initial particles are not needed to continue (the dynamic state holds every disk) and would
+  // double a large checkpoint: the restored run's params() have an empty `particles` list.
+  SimParams header = m.p;
+  header.particles.clear();
+  header.n = m.s.n > 0 ? m.s.n : header.n;
+  w.str(scenarioToJson(header, -1));
   auto s = m.s;  // dynamic() takes a mutable reference for both directions
   dynamic(w, s);
   w.str(rngText(m.s.rng));
