@@ -409,8 +409,12 @@ Result k2Block(const Snapshot& s, const HeightProfile& p) {
               {"density_cv_in_block", std::abs(stddev(rhoIn) / mean(rhoIn)), "-",
                "information (Fig. 5: the density does not vary inside the block)"}};
   const int passed = touches + holds + only + uniform + cprof;
-  r.verdict = fromCount(passed, 5, 3);
-  r.reason = "block of " + std::to_string(b.size) + " disks, top at " + fmt(b.hTop / R) + " R; touches bed " +
+  // The claim is a block *at the bottom* with (mostly free) particles above it: a block that fills the whole
+  // pile (no occupied bins above h_b + 2 R) is at most "not reproduced", whatever else passes.
+  const bool layerAbove = std::isfinite(cAboveMean);
+  r.verdict = layerAbove ? fromCount(passed, 5, 3) : Verdict::NotReproduced;
+  r.reason = std::string(layerAbove ? "" : "the block fills the whole pile (nothing above h_b + 2 R); ") + "block of " +
+             std::to_string(b.size) + " disks, top at " + fmt(b.hTop / R) + " R; touches bed " +
              passFail(touches) + ", holds " + fmt(100 * frac, 2) + "% of the disks below its top " + passFail(holds) +
              ", clusters > 10: " + std::to_string(big) + " " + passFail(only) + ", CV(v_x) in block " +
              fmt(100 * cv, 2) + "% " + passFail(uniform) + ", c below/above " + fmt(cInMean, 2) + "/" +

@@ -216,6 +216,12 @@ struct ShortRun {
   criteria::Snapshot snap;
 };
 
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kSanitized = true;  // 500,000-step runs take minutes under ASan: physics regressions need Release
+#else
+constexpr bool kSanitized = false;
+#endif
+
 ShortRun runShort(const std::string& presetName, double tEarly, double tLate) {
   SimParams p = preset(presetName);
   p.profile.binWidth = 1.0;
@@ -246,6 +252,7 @@ ShortRun runShort(const std::string& presetName, double tEarly, double tLate) {
 }  // namespace
 
 TEST(ReproductionScenario, SmoothBedShortRun) {
+  if (kSanitized) GTEST_SKIP() << "long physics run: skipped under sanitizers";
   // 25 s of the paper's smooth-bed run (500,000 steps): after the landing the pile flows as one dense body
   // whose velocity rises continuously with h, with a steady density profile and little rotational energy.
   const ShortRun r = runShort("paper-smooth-20", 19.5, 24.5);
@@ -260,6 +267,7 @@ TEST(ReproductionScenario, SmoothBedShortRun) {
 }
 
 TEST(ReproductionScenario, RoughBedShortRun) {
+  if (kSanitized) GTEST_SKIP() << "long physics run: skipped under sanitizers";
   const ShortRun r = runShort("paper-rough-20", 19.5, 24.5);
   const double R = 20;
   const auto k5 = criteria::k5HighEnergy(r.late, r.early, R);

@@ -90,7 +90,8 @@ BlockInfo largestBlock(const Snapshot& s);
 /// and RMS(2 segments) <= 0.5 min(RMS(line), RMS(quadratic)); expected between 90 and 110 s.
 Result k1Kink(const EnergySeries& e, double smoothWindow = 1.0, double expectFrom = 90, double expectTo = 110);
 
-/// K2: one block at the bottom moving at uniform velocity (snapshot + profile at 90 s).
+/// K2: one block at the bottom moving at uniform velocity (snapshot + profile at 90 s). A block that fills the
+/// whole pile (nothing above h_b + 2 R) is "not reproduced" whatever else passes.
 Result k2Block(const Snapshot& s, const HeightProfile& p);
 /// K3: free particles above the block 1.3-1.5x faster than the block; the velocity jump at the block top.
 Result k3SpeedRatio(const Snapshot& s, const HeightProfile& p);
