@@ -5,7 +5,7 @@
 #      out/reproduction-sensitivity/, keeping each variant's criteria.json in docs/reproduction/sensitivity/,
 #   3. docs/REPRODUCTION.md from those results and docs/reproduction/discussion.md.
 # Usage: scripts/reproduce.sh [--figures-only]     (env: BUILD=build dir, SKIP_BUILD=1, SKIP_DEPS=1)
-# Runs one simulation at a time under nice -n 10 (about 3 min for the figures, ~25 min in all on 2 cores).
+# Runs one simulation at a time under nice -n 10 (see docs/REPRODUCTION.md for the times measured here).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${BUILD:-build/repro}
@@ -21,24 +21,28 @@ mkdir -p "$OUT/sensitivity"
 t0=$(date +%s)
 nice -n 10 "$CLI" reproduce --all --out "$OUT"
 
-# label | options. A variant that blows up still writes its criteria.json (exit code 3 is expected there).
+# label | figures | options. Variants run the two 20-degree scenarios (Figs. 3-16); the 10-degree run (Fig. 17,
+# 4 M steps) only for the baseline, the paper's dt and R = 5, to keep the study practical on 2 shared cores.
+# A variant that blows up still writes its criteria.json (exit code 3 is expected there).
+SMOOTH_ROUGH=3,4,5,6,7,8,9,10,11,12,13,14,15,16
 VARIANTS=(
-  "dt-1e-3-paper|--dt 1e-3 --allow-unstable-dt"
-  "R-5|--radius 5"
-  "R-10|--radius 10"
-  "dt-2.5e-5|--dt 2.5e-5"
-  "inertia-sphere|--inertia sphere"
-  "bed-mass-physical|--bed-mass physical"
-  "dt-3.5e-5|--dt 3.5e-5"
+  "dt-1e-3-paper|all|--dt 1e-3 --allow-unstable-dt"
+  "dt-2.5e-5|$SMOOTH_ROUGH|--dt 2.5e-5"
+  "dt-3.5e-5|$SMOOTH_ROUGH|--dt 3.5e-5"
+  "R-5|all|--radius 5"
+  "R-10|$SMOOTH_ROUGH|--radius 10"
+  "inertia-sphere|$SMOOTH_ROUGH|--inertia sphere"
+  "bed-mass-physical|$SMOOTH_ROUGH|--bed-mass physical"
 )
 if [ "${1:-}" != "--figures-only" ]; then
   # The literal 1 ms is refused without the override; keep the message.
   "$CLI" reproduce --figure 3 --dt 1e-3 --out "$SENS/refused" -q 2>"$OUT/sensitivity/dt-1e-3-refused.txt" || true
   for v in "${VARIANTS[@]}"; do
-    label=${v%%|*}
-    read -r -a opts <<<"${v#*|}"
+    IFS='|' read -r label figs optstr <<<"$v"
+    read -r -a opts <<<"$optstr"
+    if [ "$figs" = all ]; then sel=(--all); else sel=(--figure "$figs"); fi
     rc=0
-    nice -n 10 "$CLI" reproduce --all --no-images --label "$label" --out "$SENS/$label" "${opts[@]}" || rc=$?
+    nice -n 10 "$CLI" reproduce "${sel[@]}" --no-images --label "$label" --out "$SENS/$label" "${opts[@]}" || rc=$?
     [ $rc -eq 0 ] || [ $rc -eq 3 ] || { echo "reproduce.sh: variant $label failed (exit $rc)" >&2; exit $rc; }
     cp "$SENS/$label/criteria.json" "$OUT/sensitivity/$label.json"
   done

@@ -985,7 +985,8 @@ void writeReport(const std::string& mainDir, const std::vector<std::string>& var
   double totAll = tot;
   for (const auto& v : variants) totAll += jnum(v["total_wall_s"]);
   o << "\nWith the sensitivity study (" << variants.size() << " variants) the whole `scripts/reproduce.sh` took "
-    << fixed(totAll / 60, 1) << " min of run time.\n\n";
+    << fixed(totAll / 60, 1) << " min of run time. Wall times depend on the load from other jobs on the shared\n"
+    << "machine (the engine alone does about 80,000 steps/s for N = 400 on one core; the runs here saw 10,000-45,000).\n\n";
   o << "Profiles are averaged over a 1 s window centred on the snapshot time (100 samples), in bins of "
     << fmt(jnum(doc["profile_bin_width_R"])) << " R; h is the height of a disk centre above the bed-centre line. "
     << "Snapshots are instantaneous. Paper step n is t = n × 1 ms.\n\n";
@@ -1050,14 +1051,16 @@ void writeReport(const std::string& mainDir, const std::vector<std::string>& var
   // Sensitivity.
   if (!variants.empty()) {
     o << "## Sensitivity: dt, R, inertia, M_eff of bed contacts\n\n"
-      << "Each column is one full `chute-cli reproduce --all` with one change from the baseline (R = 20 m, dt = 5e-5 s,\n"
-      << "disk inertia, M_eff = M/2 for bed contacts). Cells: verdict and the criterion's key number.\n\n";
+      << "Each column is one `chute-cli reproduce` with one change from the baseline (R = 20 m, dt = 5e-5 s,\n"
+      << "disk inertia, M_eff = M/2 for bed contacts); the variants run the two 20-degree scenarios (Figs. 3-16),\n"
+      << "the 10-degree run only where a column shows it (– = not run). Cells: verdict and the criterion's key\n"
+      << "number; n/a = not evaluated (the run blew up).\n\n";
     std::vector<const json*> cols = {&doc};
     for (const auto& v : variants) cols.push_back(&v);
     o << "| scenario / criterion |";
     for (const json* c : cols) o << " " << (*c)["label"].get<std::string>() << " |";
-    o << "\n|---|";
-    for (std::size_t i = 0; i < cols.size(); ++i) o << "---|";
+    o << " same verdict in every completed variant? |\n|---|";
+    for (std::size_t i = 0; i <= cols.size(); ++i) o << "---|";
     o << "\n| run (simulated / wall) |";
     for (const json* c : cols) {
       std::string cell;
@@ -1066,10 +1069,11 @@ void writeReport(const std::string& mainDir, const std::vector<std::string>& var
                 fmt(jnum(r["t_end_s"]), 4) + " s/" + fixed(jnum(r["wall_s"]), 0) + " s";
       o << " " << cell << " |";
     }
-    o << "\n";
+    o << " |\n";
     for (const auto& r : doc["runs"])
       for (const auto& res : r["results"]) {
         o << "| " << r["key"].get<std::string>() << " " << res["id"].get<std::string>() << " |";
+        bool same = true;
         for (const json* c : cols) {
           const json* rr = findRun(*c, r["key"].get<std::string>());
           const json* x = rr ? findRes(*rr, res["id"].get<std::string>()) : nullptr;
@@ -1077,9 +1081,12 @@ void writeReport(const std::string& mainDir, const std::vector<std::string>& var
             o << " – |";
             continue;
           }
-          o << " " << (*x)["verdict"].get<std::string>() << " (" << keyValue(*x) << ") |";
+          const std::string v = (*x)["verdict"].get<std::string>();
+          if (v != "n/a" && v != res["verdict"].get<std::string>()) same = false;
+          if (v == "n/a") o << " n/a |";
+          else o << " " << v << " (" << keyValue(*x) << ") |";
         }
-        o << "\n";
+        o << " " << (same ? "yes" : "**no**") << " |\n";
       }
     o << "\nThe variants' full results (every measured value and reason) are in `docs/reproduction/sensitivity/`.\n\n";
     for (const auto& v : variants)
