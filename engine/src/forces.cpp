@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The force pass, in two phases so that results do not depend on the number of threads (issue 5):
-//  1. every listed mobile-mobile pair is evaluated once and its force and torques stored in its slot;
-//  2. every disk sums, in a fixed order, gravity, the slots of its pairs (as partner, then as owner) and
-//     its contacts with fixed disks.
+//  1. every disk i sums gravity, its own pairs (each listed mobile pair is evaluated once, by its owner i)
+//     and its fixed-disk contacts; the reaction on the partner is stored in the pair's slot;
+//  2. every disk adds the reactions of the pairs where it is the partner, in a fixed order.
 // Each phase is split into fixed chunks of disks (run on the pool, thread_pool.hpp); scalar sums (dissipated power, contact count) are reduced
 // chunk by chunk in chunk order. Threads only decide who computes a chunk, never the order of a sum, so one
 // thread and many give bit-identical states. The pair arithmetic is contact_law.hpp's evaluateContact,
@@ -93,76 +93,80 @@ void forcePass(Simulation::Impl& m) {
   const double* __restrict bz = s.fixZ.data();
   const double* __restrict br = s.fixR.data();
   const std::size_t pairs = m.nbMobile.items.size();
-  m.pairF.resize(4 * pairs);
+  m.pairF.resize(3 * pairs);
   double* __restrict pf = m.pairF.data();
   const double uniformMeff = c.uniformMeff;
   const double gx = c.gx, gz = c.gz;
   const int chunks = (n + kChunk - 1) / kChunk;
-  m.chunkSums.resize(static_cast<std::size_t>(2 * chunks));
+  m.chunkSums.resize(static_cast<std::size_t>(chunks));
   Sums* chunkSums = m.chunkSums.data();
 
-  // Phase 1: each mobile pair once, into its slot (zeros when not touching).
+  // Phase 1, per disk i of a chunk (only i's own entries are written, so chunks are independent): gravity,
+  // i's own pairs in ascending partner order, its fixed-disk contacts; each pair's reaction on the partner
+  // goes into the pair's slot (zeros when not touching).
   auto pairPhase = [&](int ch) {
-      Sums sums;
-      const int i1 = std::min(n, (ch + 1) * kChunk);
-      for (int i = ch * kChunk; i < i1; ++i) {
-        const double xi = x[i], zi = z[i], vxi = vx[i], vzi = vz[i], wi = om[i], ri = rad[i], imi = im[i];
-        for (std::uint32_t k = mStart[i]; k < mStart[i + 1]; ++k) {
-          const std::uint32_t j = mItems[k];
-          double* slot = pf + 4 * k;
-          // Equal masses (the paper's case) skip the division; the branch is the same for every pair.
-          const double meff = uniformMeff > 0 ? uniformMeff : 1.0 / (imi + im[j]);
-          if (!law(minImage(xi - x[j], L, hL), zi - z[j], vxi - vx[j], vzi - vz[j], wi, om[j], ri, rad[j], meff,
-                   slot[0], slot[1], slot[2], slot[3], sums)) {
-            slot[0] = slot[1] = slot[2] = slot[3] = 0.0;
-          }
+    Sums sums;
+    const int i1 = std::min(n, (ch + 1) * kChunk);
+    for (int i = ch * kChunk; i < i1; ++i) {
+      const double xi = x[i], zi = z[i], vxi = vx[i], vzi = vz[i], wi = om[i], ri = rad[i], imi = im[i];
+      double fxi = mass[i] * gx, fzi = mass[i] * gz, ti = 0.0;
+      for (std::uint32_t k = mStart[i]; k < mStart[i + 1]; ++k) {
+        const std::uint32_t j = mItems[k];
+        double* slot = pf + 3 * k;
+        // Equal masses (the paper's case) skip the division; the branch is the same for every pair.
+        const double meff = uniformMeff > 0 ? uniformMeff : 1.0 / (imi + im[j]);
+        double fxo, fzo, tio, tjo;
+        if (law(minImage(xi - x[j], L, hL), zi - z[j], vxi - vx[j], vzi - vz[j], wi, om[j], ri, rad[j], meff, fxo,
+                fzo, tio, tjo, sums)) {
+          fxi += fxo;
+          fzi += fzo;
+          ti += tio;
+          slot[0] = fxo;
+          slot[1] = fzo;
+          slot[2] = tjo;
+        } else {
+          slot[0] = slot[1] = slot[2] = 0.0;
         }
       }
-      chunkSums[ch] = sums;
-    };
-  // Phase 2: each disk gathers in a fixed order: gravity, pairs where it is the partner (ascending owner),
-  // its own pairs (ascending partner), then the fixed disks.
+      auto fixedContact = [&](std::uint32_t j) {
+        double fxo, fzo, tio, tjo;
+        if (law(minImage(xi - bx[j], L, hL), zi - bz[j], vxi, vzi, wi, 0.0, ri, br[j], meffBed[i], fxo, fzo, tio, tjo,
+                sums)) {
+          fxi += fxo;
+          fzi += fzo;
+          ti += tio;
+        }
+      };
+      for (std::uint32_t k = bStart[i]; k < bStart[i + 1]; ++k) fixedContact(bItems[k]);
+      for (const std::uint32_t j : m.bigFixed) fixedContact(j);
+      fx[i] = fxi;
+      fz[i] = fzi;
+      tq[i] = ti;
+    }
+    chunkSums[ch] = sums;
+  };
+  // Phase 2: each disk adds the reactions of the pairs where it is the partner, in ascending owner order.
   auto gatherPhase = [&](int ch) {
-      Sums sums;
-      const int i1 = std::min(n, (ch + 1) * kChunk);
-      for (int i = ch * kChunk; i < i1; ++i) {
-        double fxi = mass[i] * gx, fzi = mass[i] * gz, ti = 0.0;
-        for (std::uint32_t q = inStart[i]; q < inStart[i + 1]; ++q) {
-          const double* slot = pf + 4 * inItems[q];
-          fxi -= slot[0];
-          fzi -= slot[1];
-          ti += slot[3];
-        }
-        for (std::uint32_t k = mStart[i]; k < mStart[i + 1]; ++k) {
-          const double* slot = pf + 4 * k;
-          fxi += slot[0];
-          fzi += slot[1];
-          ti += slot[2];
-        }
-        const double xi = x[i], zi = z[i], vxi = vx[i], vzi = vz[i], wi = om[i], ri = rad[i];
-        auto fixedContact = [&](std::uint32_t j) {
-          double fxo, fzo, tio, tjo;
-          if (law(minImage(xi - bx[j], L, hL), zi - bz[j], vxi, vzi, wi, 0.0, ri, br[j], meffBed[i], fxo, fzo, tio,
-                  tjo, sums)) {
-            fxi += fxo;
-            fzi += fzo;
-            ti += tio;
-          }
-        };
-        for (std::uint32_t k = bStart[i]; k < bStart[i + 1]; ++k) fixedContact(bItems[k]);
-        for (const std::uint32_t j : m.bigFixed) fixedContact(j);
-        fx[i] = fxi;
-        fz[i] = fzi;
-        tq[i] = ti;
+    const int i1 = std::min(n, (ch + 1) * kChunk);
+    for (int i = ch * kChunk; i < i1; ++i) {
+      double fxi = fx[i], fzi = fz[i], ti = tq[i];
+      for (std::uint32_t q = inStart[i]; q < inStart[i + 1]; ++q) {
+        const double* slot = pf + 3 * inItems[q];
+        fxi -= slot[0];
+        fzi -= slot[1];
+        ti += slot[2];
       }
-      chunkSums[chunks + ch] = sums;
-    };
+      fx[i] = fxi;
+      fz[i] = fzi;
+      tq[i] = ti;
+    }
+  };
   // Phase 2 reads the slots of phase 1: the pool's run() returns only when every chunk is done.
   detail::ThreadPool* pool = m.pool.get(m.p.threads);
   detail::runChunks(pool, chunks, pairPhase);
   detail::runChunks(pool, chunks, gatherPhase);
   Sums total;
-  for (int k = 0; k < 2 * chunks; ++k) {
+  for (int k = 0; k < chunks; ++k) {
     total.maxXi = std::max(total.maxXi, chunkSums[k].maxXi);
     total.diss += chunkSums[k].diss;
     total.contacts += chunkSums[k].contacts;

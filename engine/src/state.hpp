@@ -71,7 +71,7 @@ struct Simulation::Impl {
   std::vector<std::uint32_t> bigFixed;          // fixed disks too large for the grid (checked against all)
   detail::PairRows nbMobile, nbFixed;           // neighbour rows: mobile-mobile (j > i), mobile-fixed
   detail::PairRows nbIncoming;                  // per disk j: slots k of pairs (i < j, j), ascending i
-  std::vector<double> pairF;                    // per mobile pair slot: fx, fz on i; torques on i and j
+  std::vector<double> pairF;                    // per mobile pair slot: fx, fz on the owner i; torque on j
   struct ForceSums {
     double maxXi = 0, diss = 0;
     int contacts = 0;
