@@ -21,6 +21,8 @@ std::optional<AppOptions> parseAppOptions(const QStringList& args, int* exitCode
   QCommandLineOption scenario("scenario", "Start from a scenario JSON file.", "FILE");
   QCommandLineOption checkpoint("checkpoint", "Continue from a checkpoint file.", "FILE");
   QCommandLineOption seed("seed", "Override the scenario's seed.", "N");
+  QCommandLineOption nOpt("n", "Override the number of disks N.", "N");
+  QCommandLineOption measure("measure", "Run for SECONDS, print steps/s and frames/s, exit (benchmarks).", "SECONDS");
   QCommandLineOption steps("steps", "With --screenshot: run N steps first.", "N");
   QCommandLineOption shot("screenshot", "Save a PNG of the main window (after --steps) and exit.", "FILE");
   QCommandLineOption theme("theme", "Colour theme: light or dark.", "THEME");
@@ -28,7 +30,7 @@ std::optional<AppOptions> parseAppOptions(const QStringList& args, int* exitCode
   QCommandLineOption tilted("tilted", "Draw the chute tilted by its angle.");
   QCommandLineOption paused("paused", "Start paused.");
   QCommandLineOption size("size", "Window size WIDTHxHEIGHT (e.g. 1400x900).", "WxH");
-  p.addOptions({preset, scenario, checkpoint, seed, steps, shot, theme, color, tilted, paused, size});
+  p.addOptions({nOpt, measure, preset, scenario, checkpoint, seed, steps, shot, theme, color, tilted, paused, size});
   p.addPositionalArgument("scenario.json", "Scenario file to open (same as --scenario).", "[scenario.json]");
   auto fail = [&](const QString& msg) -> std::optional<AppOptions> {
     std::fprintf(stderr, "chute-gui: %s\n", qPrintable(msg));
@@ -64,6 +66,15 @@ std::optional<AppOptions> parseAppOptions(const QStringList& args, int* exitCode
   if (p.isSet(seed)) {
     o.seed = p.value(seed).toULongLong(&ok);
     if (!ok) return fail("--seed expects a non-negative integer");
+  }
+  if (p.isSet(nOpt)) {
+    const int n = p.value(nOpt).toInt(&ok);
+    if (!ok || n < 1) return fail("--n expects a positive integer");
+    o.n = n;
+  }
+  if (p.isSet(measure)) {
+    o.measure = p.value(measure).toDouble(&ok);
+    if (!ok || !(o.measure > 0)) return fail("--measure expects a positive number of seconds");
   }
   if (p.isSet(steps)) {
     o.steps = p.value(steps).toLongLong(&ok);

@@ -17,6 +17,8 @@ struct AppOptions {
   QString scenario;         ///< scenario JSON file (wins over preset)
   QString checkpoint;       ///< checkpoint file (wins over both)
   std::optional<std::uint64_t> seed;
+  std::optional<int> n;     ///< override the number of disks (the chute length follows the default rule)
+  double measure = 0;       ///< > 0: run, measure steps/s and frames/s over this many seconds, print, exit
   std::int64_t steps = -1;  ///< with screenshot: steps to run first
   QString screenshot;       ///< save a PNG of the main window and exit
   QString theme;            ///< "light" / "dark" (empty: remembered choice)

@@ -121,12 +121,19 @@ void ChartsPanel::refresh() {
   if (!isVisible() && !m_plots.empty() && m_lastSidePtr) return;  // hidden: nothing to draw
   if (auto side = m_controller->side(); side && side.get() != m_lastSidePtr) {
     m_lastSidePtr = side.get();
+    // At most ~1000 points per line: more than the chart has pixels, and line series cost per point.
+    const std::size_t n = side->energy.size(), stride = std::max<std::size_t>(1, (n + 999) / 1000);
     QList<QPointF> tr, rot;
-    tr.reserve(qsizetype(side->energy.size()));
-    rot.reserve(qsizetype(side->energy.size()));
-    for (const auto& e : side->energy) {
+    tr.reserve(qsizetype(n / stride + 2));
+    rot.reserve(qsizetype(n / stride + 2));
+    for (std::size_t i = 0; i < n; i += stride) {
+      const auto& e = side->energy[i];
       tr.append({e.time, e.translational});
       rot.append({e.time, e.rotational});
+    }
+    if (n > 0 && (n - 1) % stride != 0) {  // always end at the latest sample
+      tr.append({side->energy.back().time, side->energy.back().translational});
+      rot.append({side->energy.back().time, side->energy.back().rotational});
     }
     m_energy.series[0]->replace(tr);
     m_energy.series[1]->replace(rot);

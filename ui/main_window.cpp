@@ -9,6 +9,7 @@
 #include <QDialog>
 #include <QDialogButtonBox>
 #include <QDockWidget>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -146,6 +147,7 @@ MainWindow::MainWindow(const AppOptions& options, QWidget* parent)
   if (!options.theme.isEmpty()) setTheme(themeFromString(options.theme));
   if (options.size.isValid()) resize(options.size);
   if (!options.screenshot.isEmpty()) startScript(std::max<std::int64_t>(0, options.steps), options.screenshot);
+  else if (options.measure > 0) startMeasure(options.measure);
 
 }
 
@@ -469,6 +471,10 @@ void MainWindow::loadPreset(const QString& name) {
   try {
     gran::SimParams p = gran::preset(name.toStdString());
     if (m_options.seed) p.seed = *m_options.seed;
+    if (m_options.n) {
+      p.n = *m_options.n;
+      p.length = 0;  // default rule: L = 50 R N / 400, the paper's depth
+    }
     m_scenarioName = name;
     m_controller->start(p, name.toStdString(), m_startRunning);
     m_startRunning = true;  // only the first run honours --paused / scripted mode
@@ -483,6 +489,7 @@ QString MainWindow::openScenario(const QString& path) {
   try {
     gran::SimParams p = gran::loadScenario(path.toStdString());
     if (m_options.seed) p.seed = *m_options.seed;
+    if (m_options.n && p.particles.empty()) p.n = *m_options.n;
     p.validate();
     m_scenarioName = QFileInfo(path).fileName();
     m_controller->start(p, path.toStdString(), m_startRunning);
@@ -618,6 +625,29 @@ void MainWindow::closeEvent(QCloseEvent* e) {
     s.setValue("windowState", saveState());
   }
   QMainWindow::closeEvent(e);
+}
+
+void MainWindow::startMeasure(double seconds) {
+  // Benchmark mode: 2 s of warm-up, then count simulated steps and painted frames over `seconds` while
+  // the view and the charts run as usual; print one line and exit.
+  m_scripted = true;
+  QTimer::singleShot(2000, this, [this, seconds] {
+    auto f0 = m_viewport->shownFrame();
+    const std::int64_t s0 = f0 ? f0->step : 0;
+    const int fr0 = m_viewport->framesPainted();
+    auto clock = std::make_shared<QElapsedTimer>();
+    clock->start();
+    QTimer::singleShot(int(seconds * 1000), this, [this, s0, fr0, clock] {
+      const double wall = clock->elapsed() / 1000.0;
+      auto f = m_viewport->shownFrame();
+      const std::int64_t s1 = f ? f->step : 0;
+      std::printf("n=%zu steps=%lld wall_s=%.2f steps_per_s=%.0f frames_per_s=%.1f\n", f ? f->x.size() : 0,
+                  static_cast<long long>(s1 - s0), wall, (s1 - s0) / wall,
+                  (m_viewport->framesPainted() - fr0) / wall);
+      std::fflush(stdout);
+      QApplication::exit(0);
+    });
+  });
 }
 
 void MainWindow::startScript(std::int64_t steps, const QString& path) {

@@ -63,6 +63,7 @@ private:
   void report(const QString& title, const QString& error, const QString& okMessage);
   void togglePresentation(bool on);
   void startScript(std::int64_t steps, const QString& path);
+  void startMeasure(double seconds);
   void applyViewStyle();
   QString askSave(const QString& title, const QString& filter, const QString& suffix);
   QAction* act(const QString& text, const QKeySequence& key, std::function<void()> fn, const QString& tip = {});

@@ -28,6 +28,7 @@ ViewportWidget::ViewportWidget(SimController* controller, QWidget* parent)
   connect(&m_timer, &QTimer::timeout, this, &ViewportWidget::poll);
   m_timer.start(16);
   m_fpsClock.start();
+  m_overlayClock.start();
 }
 
 ViewportWidget::~ViewportWidget() { cleanup(); }
@@ -41,6 +42,7 @@ void ViewportWidget::cleanup() {
 
 void ViewportWidget::setViewStyle(const ViewStyle& s) {
   m_style = s;
+  m_overlayDirty = true;
   m_styleDirty = true;
   update();
 }
@@ -52,6 +54,7 @@ void ViewportWidget::setTilted(bool on) {
 
 void ViewportWidget::setSceneOptions(const SceneOptions& o) {
   m_options = o;
+  m_overlayDirty = true;
   update();
 }
 
@@ -116,6 +119,7 @@ void ViewportWidget::paintGL() {
     m_uploadedSerial = m_frame->serial;
     m_styleDirty = false;
     ++m_fpsCount;
+    ++m_framesPainted;
     emit frameShown();
   }
   if (m_frame && m_frame->bedVersion != m_uploadedBed) {
@@ -164,19 +168,41 @@ void ViewportWidget::paintGL() {
   m_renderer.draw(DiskRenderer::Mobile, clip, mpp, 0.f, 1.f);
   gl->glDisable(GL_BLEND);
 
+  // Seams in GL, exact for every frame.
+  if (m_options.seams && L > 0) {
+    const QRectF b = sceneBounds(*m_frame);
+    const double pad = 0.15 * b.height();
+    const float z0 = float(b.top() - pad), z1 = float(b.bottom() + pad);
+    QColor c = m_options.foreground;
+    c.setAlphaF(0.45f);
+    gl->glEnable(GL_BLEND);
+    m_renderer.drawLines({0.f, z0, 0.f, z1, L, z0, L, z1}, clip, c);
+    gl->glDisable(GL_BLEND);
+  }
+
   // Overlays are painted with the raster engine into an image, then drawn as one texture. Text drawn
   // straight onto the GL surface would put GL glyph caches into font engines shared with Qt Charts, which
-  // Qt 6.4 destroys after the GL context at exit (crash in QOpenGLTextureGlyphCache).
+  // Qt 6.4 destroys after the GL context at exit (crash in QOpenGLTextureGlyphCache). The image is redrawn
+  // at most ~10 times a second (or when the view changes): an unchanged QImage keeps its cached texture,
+  // so most frames upload nothing.
   const qreal dpr = devicePixelRatioF();
   const QSize px = (sz * dpr).toSize();
-  if (m_overlay.size() != px) m_overlay = QImage(px, QImage::Format_ARGB32_Premultiplied);
-  m_overlay.setDevicePixelRatio(dpr);
-  m_overlay.fill(Qt::transparent);
-  {
-    QPainter op(&m_overlay);
-    op.setRenderHint(QPainter::Antialiasing);
-    if (m_options.seams) paintSeams(op, sz, t, *m_frame, m_options);
-    paintOverlays(op, sz, t, m_instances, *m_frame, m_options);
+  const bool viewChanged = t.cx != m_overlayView.cx || t.cz != m_overlayView.cz || t.scale != m_overlayView.scale ||
+                           t.tilt != m_overlayView.tilt;
+  if (m_overlay.size() != px || viewChanged || m_overlayDirty ||
+      (m_frame->serial != m_overlaySerial && m_overlayClock.elapsed() >= 100)) {
+    if (m_overlay.size() != px) m_overlay = QImage(px, QImage::Format_RGBA8888_Premultiplied);
+    m_overlay.setDevicePixelRatio(dpr);
+    m_overlay.fill(Qt::transparent);
+    {
+      QPainter op(&m_overlay);
+      op.setRenderHint(QPainter::Antialiasing);
+      paintOverlays(op, sz, t, m_instances, *m_frame, m_options);
+    }
+    m_overlayView = t;
+    m_overlaySerial = m_frame->serial;
+    m_overlayDirty = false;
+    m_overlayClock.restart();
   }
   QPainter p(this);
   p.drawImage(QPointF(0, 0), m_overlay);

@@ -36,6 +36,8 @@ public:
   /// The transform the screen currently uses (tilt follows the frame's angle when tilted).
   ViewTransform transform() const;
   double framesPerSecond() const { return m_fps; }
+  /// Frames with new content painted since start (benchmarks).
+  int framesPainted() const { return m_framesPainted; }
   std::shared_ptr<const gran::Frame> shownFrame() const { return m_frame; }
   /// False if the GL shaders could not be built (the view then falls back to QPainter).
   bool glReady() const { return m_renderer.isInitialized(); }
@@ -81,9 +83,14 @@ private:
   bool m_autoFit = true;  // until the user pans or zooms, follow the pile
   QPoint m_lastMouse;
   bool m_dragging = false;
-  QImage m_overlay;  // scale bar, colour bar, legend, seams (raster-painted, see paintGL)
+  QImage m_overlay;  // scale bar, colour bar, legend (raster-painted, see paintGL)
+  ViewTransform m_overlayView;
+  std::uint64_t m_overlaySerial = 0;
+  bool m_overlayDirty = true;
+  QElapsedTimer m_overlayClock;
   QElapsedTimer m_fpsClock;
   int m_fpsCount = 0;
+  int m_framesPainted = 0;
   double m_fps = 0;
 };
 
