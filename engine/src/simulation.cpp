@@ -490,6 +490,12 @@ void Simulation::setScheme(Scheme sch) {
   m.good = m.s;
 }
 
+void Simulation::setThreads(int threads) {
+  if (threads < 1 || threads > 256)
+    throw ValidationError("threads = " + std::to_string(threads) + " is out of range: allowed [1, 256]");
+  m_impl->p.threads = threads;
+}
+
 void Simulation::setLiveParams(const ContactParams& cp, const ClusterParams& cl, const GuardParams& g,
                                const ProfileParams& pr) {
   SimParams next = m_impl->p;

@@ -85,6 +85,8 @@ public:
   void setLiveParams(const ContactParams& c, const ClusterParams& cl, const GuardParams& g,
                      const ProfileParams& p);
   void setScheme(Scheme s);
+  /// Threads for the step, 1..256. Results are bit-identical for every count (forces.cpp).
+  void setThreads(int threads);
 
   // --- state ---
   const SimParams& params() const;
