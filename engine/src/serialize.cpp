@@ -24,6 +24,7 @@ public:
   template <class T>
   void vec(const std::vector<T>& v) {
     pod(static_cast<std::uint64_t>(v.size()));
+    if (v.empty()) return;
     const auto* p = reinterpret_cast<const unsigned char*>(v.data());
     out.insert(out.end(), p, p + v.size() * sizeof(T));
   }
@@ -49,7 +50,7 @@ public:
     if (expect != ~0ULL && n != expect) throw std::runtime_error("state: array length mismatch");
     if (n > (m_b.size() - m_pos) / sizeof(T)) throw std::runtime_error("state: truncated array");
     v.resize(n);
-    std::memcpy(v.data(), m_b.data() + m_pos, n * sizeof(T));
+    if (n > 0) std::memcpy(v.data(), m_b.data() + m_pos, n * sizeof(T));  // data() may be null when empty
     m_pos += n * sizeof(T);
   }
   void str(std::string& s) {

@@ -217,9 +217,6 @@ TEST(UnstableDt, RejectedUnlessAllowed) {
 // A refused live dt change must change nothing (like a refused checkpoint), so that a run in which a user tried
 // an unstable dt stays bit-identical to one in which they did not.
 TEST(UnstableDt, RefusedLiveChangeLeavesStateBitIdentical) {
-  GTEST_SKIP() << "ENGINE BUG: Simulation::setTimeStep (engine/src/simulation.cpp) rescales the Nordsieck values "
-                  "by (dt/old)^k before checking stability and undoes a refused change by rescaling back with "
-                  "(old/dt)^k, which is not exact in floating point: the state hash changes";
   SimParams p;
   p.n = 60;
   p.radius = 5;
