@@ -294,11 +294,7 @@ StepResult Simulation::step(std::int64_t count) {
             fmt(m.p.guard.maxOverlap) + " R_S)";
     } else {
       m.updateClusters(false);
-      if (!m.guardCheck(why)) {
-        // guardCheck filled `why`
-      } else {
-        why.clear();
-      }
+      m.guardCheck(why);  // fills `why` on an energy jump
     }
     if (!why.empty()) {
       const std::int64_t badStep = s.step;
@@ -407,8 +403,6 @@ void Simulation::Impl::resolveOverlaps(double allowed) {
   for (int i = 0; i < n; ++i) order[i] = i;
   std::sort(order.begin(), order.end(), [&](int a, int b) { return s.Z[0][a] < s.Z[0][b]; });
   const double L = s.length, hL = 0.5 * L;
-  std::vector<int> placed;
-  placed.reserve(static_cast<std::size_t>(n));
   // Placed disks binned by x column for a cheap search.
   const double cell = 2 * c.rMax + 2 * p.radius;
   const int cols = std::max(1, static_cast<int>(L / cell));
@@ -438,7 +432,6 @@ void Simulation::Impl::resolveOverlaps(double allowed) {
       zi = need;
     }
     column[colOf(xi)].push_back(i);
-    placed.push_back(i);
   }
 }
 
