@@ -32,7 +32,9 @@ VARIANTS=(
   "R-5|all|--radius 5"
   "R-10|$SMOOTH_ROUGH|--radius 10"
   "inertia-sphere|$SMOOTH_ROUGH|--inertia sphere"
-  "bed-mass-physical|$SMOOTH_ROUGH|--bed-mass physical"
+  # M_eff = M for bed contacts doubles their damping: dt_max falls to 4.1e-5 s, so this variant needs a smaller
+  # dt (5e-5 is refused); compare it with the dt-3.5e-5 column.
+  "bed-mass-physical|$SMOOTH_ROUGH|--bed-mass physical --dt 3.5e-5"
 )
 if [ "${1:-}" != "--figures-only" ]; then
   # The literal 1 ms is refused without the override; keep the message.
