@@ -61,6 +61,7 @@ void DiskRenderer::release() {
     m_vao[l].destroy();
     m_inst[l].destroy();
     m_count[l] = 0;
+    m_capacity[l] = 0;
   }
   m_lineVao.destroy();
   m_lines.destroy();
@@ -73,8 +74,14 @@ void DiskRenderer::release() {
 void DiskRenderer::upload(Layer layer, const std::vector<DiskInstance>& disks) {
   if (!m_ready) return;
   m_inst[layer].bind();
-  // allocate() re-specifies the store: the driver can orphan the old one instead of stalling on it.
-  m_inst[layer].allocate(disks.data(), int(disks.size() * sizeof(DiskInstance)));
+  const int bytes = int(disks.size() * sizeof(DiskInstance));
+  // Grow the store only when needed (with headroom); otherwise overwrite it in place, so the driver does
+  // not allocate and fault in a fresh buffer ~60 times a second.
+  if (bytes > m_capacity[layer]) {
+    m_capacity[layer] = bytes + bytes / 4;
+    m_inst[layer].allocate(m_capacity[layer]);
+  }
+  if (bytes > 0) m_inst[layer].write(0, disks.data(), bytes);
   m_inst[layer].release();
   m_count[layer] = disks.size();
 }

@@ -43,6 +43,7 @@ private:
   QOpenGLBuffer m_lines{QOpenGLBuffer::VertexBuffer};
   QOpenGLVertexArrayObject m_lineVao;
   std::size_t m_count[2] = {0, 0};
+  int m_capacity[2] = {0, 0};  // bytes allocated in each instance buffer
 };
 
 }  // namespace ui

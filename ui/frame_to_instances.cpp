@@ -16,7 +16,13 @@ std::uint32_t stickColor(std::uint32_t fill) { return luminance(fill) > 0.45 ? k
 
 Instances frameToInstances(const gran::Frame& f, const ViewStyle& s) {
   Instances out;
+  frameToInstances(f, s, out);
+  return out;
+}
+
+void frameToInstances(const gran::Frame& f, const ViewStyle& s, Instances& out) {
   out.serial = f.serial;
+  out.bar = ColorBar{};
   const std::size_t n = std::min({f.x.size(), f.z.size(), f.r.size(), f.vx.size(), f.vz.size()});
   double vmax2 = 0, wmax = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -63,7 +69,6 @@ Instances frameToInstances(const gran::Frame& f, const ViewStyle& s) {
     // colour alone); free disks a thin grey one. The stick colour follows the fill (stickColor()).
     d.line = bold ? kDarkLine : rgba(0x50, 0x50, 0x50);
   }
-  return out;
 }
 
 std::vector<DiskInstance> bedToInstances(const gran::Frame& f) {

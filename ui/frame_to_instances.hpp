@@ -49,6 +49,8 @@ struct Instances {
 
 /// Mobile disks of a frame.
 Instances frameToInstances(const gran::Frame& f, const ViewStyle& s);
+/// Same, reusing out's storage (the live view calls this ~60 times a second: no reallocation churn).
+void frameToInstances(const gran::Frame& f, const ViewStyle& s, Instances& out);
 /// Bed (fixed) disks of a frame: distinct colour, no stick, never bold.
 std::vector<DiskInstance> bedToInstances(const gran::Frame& f);
 

@@ -114,7 +114,7 @@ void ViewportWidget::paintGL() {
   const QSizeF sz = size();
   const ViewTransform t = transform();
   if (m_frame && (m_frame->serial != m_uploadedSerial || m_styleDirty)) {
-    m_instances = frameToInstances(*m_frame, m_style);
+    frameToInstances(*m_frame, m_style, m_instances);
     if (!m_glFailed) m_renderer.upload(DiskRenderer::Mobile, m_instances.disks);
     m_uploadedSerial = m_frame->serial;
     m_styleDirty = false;
