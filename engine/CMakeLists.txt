@@ -9,3 +9,5 @@ target_link_libraries(gran_engine PUBLIC Eigen3::Eigen Threads::Threads PRIVATE 
 target_compile_features(gran_engine PUBLIC cxx_std_20)
 target_compile_definitions(gran_engine PUBLIC GRAN_VERSION="${PROJECT_VERSION}")
 set_target_properties(gran_engine PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# sqrt without the errno branch: the engine never reads errno after math functions (no change to any value).
+target_compile_options(gran_engine PRIVATE -fno-math-errno)
