@@ -157,6 +157,7 @@ void SimController::run(std::stop_token st) {
     w.configureSampling();
     w.anchor();
     w.dirty = w.sideDirty = true;
+    w.lastFrame = w.lastSide = {};  // publish the new run's frame and parameters in this very iteration
     QMetaObject::invokeMethod(this, [this] { emit simulationReplaced(); }, Qt::QueuedConnection);
   };
 

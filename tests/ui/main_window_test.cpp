@@ -133,6 +133,14 @@ private slots:
     QCOMPARE(w.openScenario(scen), QString());
     QTRY_VERIFY_WITH_TIMEOUT(c->latestFrame()->step < savedStep, 20000);
     QVERIFY(!w.openScenario(dir.filePath("nope.json")).isEmpty());
+
+    // A blow-up pauses the run and shows the engine's explanation in the banner.
+    QTRY_VERIFY_WITH_TIMEOUT(c->latestFrame()->step > 300, 20000);
+    c->setTimeStep(c->latestFrame()->dt * 40, true);
+    c->resume();
+    QTRY_VERIFY_WITH_TIMEOUT(w.bannerVisible(), 60000);
+    QVERIFY2(w.bannerText().contains("blow-up"), qPrintable(w.bannerText()));
+    QVERIFY(!c->isRunning());
   }
 };
 

@@ -117,6 +117,27 @@ private slots:
     QCOMPARE(int(captureNow(c).frame->x.size()), gran::preset("smoke").n);  // the old run is untouched
   }
 
+  void blowUpPausesAndKeepsTheLastGoodState() {
+    SimController c;
+    QSignalSpy blown(&c, &SimController::blowUp);
+    c.start(gran::preset("smoke"), "smoke", false);
+    c.stepN(500);  // let the grains land and touch, so contacts exist
+    QTRY_VERIFY_WITH_TIMEOUT(stepOf(c) == 500 && !c.isRunning(), 20000);
+    const double dt = captureNow(c).frame->dt;
+    c.setTimeStep(dt * 40, true);  // far above the stability limit, by explicit override
+    c.resume();
+    QTRY_VERIFY_WITH_TIMEOUT(blown.count() == 1, 60000);
+    QTRY_VERIFY(!c.isRunning());
+    const auto cap = captureNow(c);
+    QVERIFY(!cap.frame->status.empty());  // the engine's explanation travels with the frames
+    QCOMPARE(blown.first().at(0).toString().toStdString(), cap.frame->status);
+    for (std::size_t i = 0; i < cap.frame->x.size(); ++i)  // rolled back: a finite, sane state
+      QVERIFY(std::isfinite(cap.frame->x[i]) && std::isfinite(cap.frame->vx[i]));
+    const std::int64_t s = cap.frame->step;
+    QTest::qWait(300);
+    QCOMPARE(captureNow(c).frame->step, s);  // stays paused
+  }
+
   void resetRestartsTheScenario() {
     SimController c;
     QSignalSpy replaced(&c, &SimController::simulationReplaced);
