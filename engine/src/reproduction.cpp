@@ -968,7 +968,14 @@ void writeReport(const std::string& mainDir, const std::vector<std::string>& var
     << "dt = 5e-5 s), and the sensitivity study below varies each of those choices.\n\n";
   o << "## Regenerate\n\n```sh\nscripts/reproduce.sh          # baseline figures + sensitivity study + this page\n"
     << "scripts/reproduce.sh --figures-only   # only the baseline figures and this page\n"
-    << "build/repro/app/chute-cli reproduce --figure 6 --out out/fig6   # one figure (runs its scenario)\n```\n\n";
+    << "build/repro/app/chute-cli reproduce --figure 6 --out out/fig6   # one figure (runs its scenario)\n"
+    << "build/repro/app/chute-cli reproduce --all --quick --out out/quick   # times x 1/4: a pipeline check (~1 min)\n"
+    << "build/repro/app/chute-cli reproduce --all --radius 10 --inertia sphere --bed-mass physical --dt 2.5e-5 --out out/mine\n"
+    << "```\n\n"
+    << "Per figure the output folder holds `figNN_*.csv` (data, with `# key: value` provenance lines: program, scenario,\n"
+    << "seed, step, time, R, L, bed, contact law, inertia, scheme, dt and dt/dt_max, cluster rule, profile window),\n"
+    << "`figNN.svg` (written by the engine) and `figNN.png` (converted with `rsvg-convert`, package librsvg2-bin),\n"
+    << "and `criteria.json` holds every run, criterion, measured value, verdict and timing.\n\n";
   double tot = jnum(doc["total_wall_s"]);
   o << "Baseline set (`chute-cli reproduce --all`): " << fixed(tot, 0) << " s wall time on this 2-core machine ("
     << doc["program"].get<std::string>() << "), one core, `nice -n 10`:\n\n"
