@@ -173,7 +173,7 @@ const std::vector<FigureInfo>& figures() {
       {10, S::Smooth20, K::Velocity, 110, "Horizontal velocity, smooth bed, high energy",
        "Averaged horizontal velocity (high energy regime). It is the most noticeable index to the fact that the "
        "particle flow changed into an other regime.",
-       {"K5a"}},
+       {"K5a", "K2"}},  // rising v_x at 110 s, *and* a different (block) profile at 90 s to change from
       {11, S::Smooth20, K::ClusterDensity, 110, "Cluster density, smooth bed, high energy",
        "Cluster density (high energy regime). Between the rest of the block gliding on the chute and the free "
        "moving particles on the top of the flow lies a region of constant cluster-density.",
