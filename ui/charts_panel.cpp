@@ -115,6 +115,7 @@ void ChartsPanel::fitAxes(Chart& c, bool includeZeroY) {
   const double pad = (y1 - y0) * 0.05 + 1e-12;
   c.x->setRange(x0, x1);
   c.y->setRange(y0 - (y0 < 0 ? pad : 0), y1 + (y1 > 0 ? pad : 0));
+  c.y->applyNiceNumbers();  // round tick values (0, -5, -10 ...) instead of arbitrary ones
 }
 
 void ChartsPanel::refresh() {

@@ -88,7 +88,12 @@ private slots:
     // Pause; exports of one instant.
     c->pause();
     QTRY_VERIFY(!c->isRunning());
-    QTemporaryDir dir;
+    // CHUTE_TEST_OUTPUT=<folder> keeps the exported files for a look (the folder must exist).
+    QTemporaryDir tmp;
+    struct Dir {
+      QString base;
+      QString filePath(const QString& f) const { return base + "/" + f; }
+    } dir{qEnvironmentVariableIsSet("CHUTE_TEST_OUTPUT") ? qEnvironmentVariable("CHUTE_TEST_OUTPUT") : tmp.path()};
     const QString png = dir.filePath("snap.png"), svg = dir.filePath("snap.svg");
     const QString prof = dir.filePath("profile.csv"), en = dir.filePath("energy.csv");
     const QSize big(2600, 1500);  // beyond the window's size
