@@ -22,6 +22,8 @@ PACKAGES=(
   xvfb xauth
   # cross-validation against LAMMPS, and running exported decks with MPI
   lammps openmpi-bin
+  # benchmark plot (tests/bench/plot_side_by_side.py, standard library only)
+  python3
 )
 
 SUDO=""
