@@ -112,16 +112,19 @@ void ChartsPanel::fitAxes(Chart& c, bool includeZeroY) {
   }
   if (!(x1 >= x0) || !(y1 >= y0)) return;
   if (x1 - x0 < 1e-12) x1 = x0 + 1;
+  // A flat series (e.g. no clusters yet: c(h) = 0) gets a unit range: nice numbers need a span.
+  if (y1 - y0 < 1e-9 * std::max(1.0, std::abs(y0))) y1 = y0 + 1;
   const double pad = (y1 - y0) * 0.05 + 1e-12;
   c.x->setRange(x0, x1);
   c.y->setRange(y0 - (y0 < 0 ? pad : 0), y1 + (y1 > 0 ? pad : 0));
   c.y->applyNiceNumbers();  // round tick values (0, -5, -10 ...) instead of arbitrary ones
+  if (!std::isfinite(c.y->min()) || !std::isfinite(c.y->max())) c.y->setRange(y0, y1);
 }
 
 void ChartsPanel::refresh() {
-  if (!isVisible() && !m_plots.empty() && m_lastSidePtr) return;  // hidden: nothing to draw
-  if (auto side = m_controller->side(); side && side.get() != m_lastSidePtr) {
-    m_lastSidePtr = side.get();
+  if (!isVisible() && m_lastSide > 0) return;  // hidden: nothing to draw
+  if (auto side = m_controller->side(); side && side->version != m_lastSide) {
+    m_lastSide = side->version;
     // At most ~1000 points per line: more than the chart has pixels, and line series cost per point.
     const std::size_t n = side->energy.size(), stride = std::max<std::size_t>(1, (n + 999) / 1000);
     QList<QPointF> tr, rot;

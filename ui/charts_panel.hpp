@@ -51,8 +51,7 @@ private:
   QTimer m_timer;
   Chart m_energy, m_density, m_velocity, m_cluster;
   std::vector<Plot> m_plots;
-  std::uint64_t m_lastSide = 0, m_lastProfileSerial = 0;
-  const void* m_lastSidePtr = nullptr;
+  std::uint64_t m_lastSide = 0, m_lastProfileSerial = 0;  // SideData::version and Frame::serial shown
 };
 
 }  // namespace ui

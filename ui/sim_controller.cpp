@@ -42,7 +42,7 @@ struct SimController::Worker {
   EnergySeries energy;
   ProfileWindow profile;
   std::string status;  // blow-up message shown until the run continues
-  std::uint64_t serial = 0;
+  std::uint64_t serial = 0, sideVersion = 0;
   Clock::time_point lastFrame, lastSide;
   std::int64_t stepsAtLastFrame = 0;
   double stepsPerSecond = 0;
@@ -78,6 +78,7 @@ struct SimController::Worker {
   }
   std::shared_ptr<SideData> makeSide() {
     auto s = std::make_shared<SideData>();
+    s->version = ++sideVersion;
     s->frameSerial = serial;
     s->energy = energy.samples();
     s->provenance = gran::provenance(*sim, name);

@@ -25,6 +25,7 @@ namespace ui {
 
 /// Published by the sim thread together with frames, at a lower rate. Immutable once published.
 struct SideData {
+  std::uint64_t version = 0;      ///< increases with every publication (compare this, not pointers)
   std::uint64_t frameSerial = 0;
   std::vector<gran::EnergySample> energy;  ///< whole run, evenly decimated (EnergySeries)
   gran::Metadata provenance;               ///< gran::provenance() of the current state
