@@ -18,3 +18,12 @@ gran_ui_test(frame_to_instances_test)
 gran_ui_test(sim_controller_test)
 gran_ui_test(snapshot_export_test)
 gran_ui_test(main_window_test NEEDS_GL)
+
+# The real binary's scripted mode (needs a display, like main_window_test): run, save the window, exit 0.
+add_test(NAME gui_screenshot_smoke
+         COMMAND chute_gui --preset smoke --steps 500 --screenshot ${CMAKE_CURRENT_BINARY_DIR}/gui_screenshot_smoke.png)
+set_tests_properties(gui_screenshot_smoke PROPERTIES TIMEOUT 300)
+add_test(NAME gui_help COMMAND chute_gui --help)
+set_tests_properties(gui_help PROPERTIES PASS_REGULAR_EXPRESSION "--screenshot")
+add_test(NAME gui_bad_preset COMMAND chute_gui --preset no-such-preset)
+set_tests_properties(gui_bad_preset PROPERTIES WILL_FAIL TRUE)
