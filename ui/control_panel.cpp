@@ -8,6 +8,7 @@
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
+#include <QKeyEvent>
 #include <QLabel>
 #include <QLineEdit>
 #include <QLocale>
@@ -40,6 +41,29 @@ bool readDouble(const QLineEdit* e, double& out) {
 
 }  // namespace
 
+namespace {
+
+// The window's arrow-key shortcuts (Step = Right, N steps = Shift+Right) must not steal the keys from a
+// focused slider: accepting ShortcutOverride hands the key to the slider, so sliders stay keyboard-operable.
+class SliderKeys : public QObject {
+public:
+  using QObject::QObject;
+  bool eventFilter(QObject* o, QEvent* e) override {
+    if (e->type() == QEvent::ShortcutOverride) {
+      switch (static_cast<QKeyEvent*>(e)->key()) {
+        case Qt::Key_Left: case Qt::Key_Right: case Qt::Key_Up: case Qt::Key_Down:
+        case Qt::Key_PageUp: case Qt::Key_PageDown: case Qt::Key_Home: case Qt::Key_End:
+          e->accept();
+          return true;
+        default: break;
+      }
+    }
+    return QObject::eventFilter(o, e);
+  }
+};
+
+}  // namespace
+
 ControlPanel::ControlPanel(SimController* c, const RunActions& actions, QWidget* parent)
     : QWidget(parent), m_controller(c) {
   auto* v = new QVBoxLayout(this);
@@ -51,6 +75,9 @@ ControlPanel::ControlPanel(SimController* c, const RunActions& actions, QWidget*
   v->addWidget(m_chuteBox);
   v->addWidget(m_paramBox);
   v->addStretch(1);
+  auto* keys = new SliderKeys(this);
+  m_angleSlider->installEventFilter(keys);
+  m_roughSlider->installEventFilter(keys);
 }
 
 void ControlPanel::buildRun(const RunActions& a) {

@@ -3,6 +3,7 @@
 // main window, runs steps, turns the angle and the roughness, exports PNG, SVG and CSV and checks the files.
 #include <QFile>
 #include <QImage>
+#include <QSlider>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -88,6 +89,22 @@ private slots:
     // Pause; exports of one instant.
     c->pause();
     QTRY_VERIFY(!c->isRunning());
+
+    // Keyboard: Right on a focused slider moves the slider (not the "Step" shortcut).
+    QSlider* angle = nullptr;
+    for (QSlider* sl : w.findChildren<QSlider*>())
+      if (sl->accessibleName() == "Chute angle") angle = sl;
+    QVERIFY(angle);
+    w.activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(&w));
+    angle->setFocus();
+    QTRY_VERIFY(angle->hasFocus());
+    const int a0 = angle->value();
+    const std::int64_t st0 = c->latestFrame()->step;
+    QTest::keyClick(angle, Qt::Key_Right);
+    QCOMPARE(angle->value(), a0 + 1);
+    QTest::qWait(200);
+    QCOMPARE(c->latestFrame()->step, st0);
     // CHUTE_TEST_OUTPUT=<folder> keeps the exported files for a look (the folder must exist).
     QTemporaryDir tmp;
     struct Dir {
