@@ -28,9 +28,13 @@
 #include <QVBoxLayout>
 
 #include <cmath>
+#include <functional>
+#include <future>
 #include <cstdio>
 
 #include "gran/io.hpp"
+#include "gran/lammps.hpp"
+#include "gran/trajectory.hpp"
 #include "gran/presets.hpp"
 #include "gran/scenario.hpp"
 #include "ui/charts_panel.hpp"
@@ -299,6 +303,32 @@ void MainWindow::buildMenus() {
   }));
   sim->addAction(act("S&mooth bed", {}, [this] { m_controls->setRoughness(0); }));
   sim->addAction(act("R&ough bed", {}, [this] { m_controls->setRoughness(1); }));
+  sim->addSeparator();
+  // The integrator, switched live between steps (Simulation::setScheme); only gear6 is the paper's scheme.
+  QMenu* integ = sim->addMenu("&Integrator");
+  auto* integGroup = new QActionGroup(integ);
+  const std::pair<gran::Scheme, const char*> schemes[] = {
+      {gran::Scheme::Gear6, "Gear 6/4 predictor-corrector (the paper's)"},
+      {gran::Scheme::Gear6PEC2, "Gear 6/4 with two corrector passes (not the paper's)"},
+      {gran::Scheme::VelocityVerlet, "Velocity Verlet (as LAMMPS)"}};
+  for (const auto& [scheme, label] : schemes) {
+    QAction* a = integ->addAction(label);
+    a->setCheckable(true);
+    a->setData(static_cast<int>(scheme));
+    integGroup->addAction(a);
+    connect(a, &QAction::triggered, this, [this, sc = scheme] {
+      m_controller->call<int>([sc](gran::Simulation& s) {
+        s.setScheme(sc);
+        return 0;
+      });
+      statusBar()->showMessage(QString("Integrator: ") + gran::toString(sc) + " (dt/dt_max changes with the scheme)", 5000);
+    });
+  }
+  connect(integ, &QMenu::aboutToShow, this, [this, integGroup] {
+    const auto side = m_controller->side();
+    if (!side) return;
+    for (QAction* a : integGroup->actions()) a->setChecked(a->data().toInt() == static_cast<int>(side->params.scheme));
+  });
 
   QMenu* view = menuBar()->addMenu("&View");
   QMenu* colour = view->addMenu("&Colour");
@@ -349,6 +379,60 @@ void MainWindow::buildMenus() {
   exp->addAction(act("&Energy series as CSV\xe2\x80\xa6", {}, [this] {
     const QString f = askSave("Energy series", "CSV (*.csv)", "csv");
     if (!f.isEmpty()) report("Energy series", m_exporter->energyCsv(f), "Energy series saved to " + f);
+  }));
+  exp->addSeparator();
+  // Formats for other tools (docs/SCALING.md): written on the sim thread from the exact current state.
+  auto onSim = [this](const QString& title, const QString& okMessage, std::function<void(gran::Simulation&)> fn) {
+    std::string error;
+    try {
+      error = m_controller
+                  ->call<std::string>([fn](gran::Simulation& running) -> std::string {
+                    try {
+                      fn(running);
+                      return {};
+                    } catch (const std::exception& e) {
+                      return e.what();
+                    }
+                  })
+                  .get();
+    } catch (const std::future_error&) {
+      error = "there is no simulation to export";
+    }
+    report(title, QString::fromStdString(error), okMessage);
+  };
+  struct Format {
+    const char* label;
+    const char* filter;
+    const char* suffix;
+    std::string (*text)(const gran::Simulation&);
+  };
+  for (const Format& fmt : {Format{"Snapshot as extended &XYZ (OVITO)\xe2\x80\xa6", "Extended XYZ (*.xyz)", "xyz", &gran::xyzFrame},
+                            Format{"Snapshot as LAMMPS &dump\xe2\x80\xa6", "LAMMPS dump (*.dump)", "dump", &gran::lammpsDumpFrame},
+                            Format{"Snapshot as &VTP (ParaView)\xe2\x80\xa6", "VTK PolyData (*.vtp)", "vtp", &gran::vtpFrame}}) {
+    exp->addAction(act(fmt.label, {}, [this, fmt, onSim] {
+      const QString f = askSave(QString(fmt.label).remove('&').remove(QStringLiteral("\u2026")), fmt.filter, fmt.suffix);
+      if (f.isEmpty()) return;
+      const std::string path = f.toStdString();
+      onSim("Export", "Saved " + f, [path, text = fmt.text](gran::Simulation& running) {
+        gran::writeFileAtomic(path, text(running));
+      });
+    }));
+  }
+  exp->addAction(act("LAMMPS &deck (data file, input, run.sh)\xe2\x80\xa6", {}, [this, onSim] {
+    bool ok = false;
+    const int steps = QInputDialog::getInt(this, "LAMMPS deck", "Steps for LAMMPS to run from the current state:", 100000, 0,
+                                           2000000000, 1000, &ok);
+    if (!ok) return;
+    QSettings st;
+    const QString dir = QFileDialog::getExistingDirectory(this, "Folder for the LAMMPS deck", st.value("lastExportDir").toString());
+    if (dir.isEmpty()) return;
+    st.setValue("lastExportDir", dir);
+    const std::string d = dir.toStdString();
+    onSim("LAMMPS deck", "LAMMPS deck written to " + dir + " (run it with run.sh [ranks])", [d, steps](gran::Simulation& running) {
+      gran::LammpsOptions opt;
+      opt.steps = steps;
+      gran::writeLammpsDeck(running, opt, d);
+    });
   }));
   exp->addSeparator();
   const auto& plots = m_charts->plots();
