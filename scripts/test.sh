@@ -23,7 +23,7 @@ if [ "${CHUTE_SANITIZERS:-1}" != 0 ]; then
   # Qt internals): ASan+UBSan on every engine test, TSan on the multi-threaded step and the frame mailbox.
   for san in asan tsan; do
     cmake --preset "$san" -B "build/$san-engine" -DGRAN_BUILD_GUI=OFF -DGRAN_BENCHMARKS=OFF
-    cmake --build "build/$san-engine" --target engine_tests
+    cmake --build "build/$san-engine" --target engine_tests chute_cli
   done
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
     build/asan-engine/tests/engine/engine_tests --gtest_brief=1

@@ -6,3 +6,4 @@ target_include_directories(engine_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src
 target_link_libraries(engine_tests PRIVATE gran::engine GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(engine_tests PRIVATE CHUTE_CLI="$<TARGET_FILE:chute_cli>")
 gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+add_dependencies(engine_tests chute_cli)  # the CLI tests run the real binary (CHUTE_CLI)
