@@ -1,23 +1,14 @@
 #!/usr/bin/env bash
-# Installs the dependencies, builds everything (engine, CLI, GUI, tests, benchmarks) with the `ci` preset and
-# runs every test; then builds the engine and its tests with AddressSanitizer + UndefinedBehaviorSanitizer
-# and with ThreadSanitizer and runs them (set CHUTE_SANITIZERS=0 to skip that second part locally).
+# Installs the dependencies, then
+#  1. builds the engine and its tests with AddressSanitizer + UndefinedBehaviorSanitizer and with
+#     ThreadSanitizer and runs them (set CHUTE_SANITIZERS=0 to skip this part locally);
+#  2. builds everything (engine, CLI, GUI, tests, benchmarks) with the `ci` preset and runs every test with
+#     CTest, last, so its summary closes the output.
 # GUI tests need an OpenGL context, so CTest runs inside a virtual X server (Xvfb, Mesa llvmpipe).
 # Usage: scripts/test.sh            (the README's test command; .ci/run calls it)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
-PRESET=${CHUTE_TEST_PRESET:-ci}
-cmake --preset "$PRESET"
-cmake --build --preset "$PRESET"
-run_ctest() {
-  if [ -n "${DISPLAY:-}" ] && [ -z "${CHUTE_FORCE_XVFB:-}" ]; then
-    ctest "$@"
-  else
-    xvfb-run -a -s "-screen 0 1600x1000x24" ctest "$@"
-  fi
-}
-run_ctest --preset "$PRESET"
 if [ "${CHUTE_SANITIZERS:-1}" != 0 ]; then
   # The sanitizer builds cover the engine (the GUI's Qt libraries are not instrumented, so TSan would report
   # Qt internals): ASan+UBSan on every engine test, TSan on the multi-threaded step and the frame mailbox.
@@ -29,4 +20,12 @@ if [ "${CHUTE_SANITIZERS:-1}" != 0 ]; then
     build/asan-engine/tests/engine/engine_tests --gtest_brief=1
   TSAN_OPTIONS=halt_on_error=1 build/tsan-engine/tests/engine/engine_tests --gtest_brief=1 \
     --gtest_filter='Threads.*:FrameMailbox*:Checkpoint*'
+fi
+PRESET=${CHUTE_TEST_PRESET:-ci}
+cmake --preset "$PRESET"
+cmake --build --preset "$PRESET"
+if [ -n "${DISPLAY:-}" ] && [ -z "${CHUTE_FORCE_XVFB:-}" ]; then
+  ctest --preset "$PRESET"
+else
+  xvfb-run -a -s "-screen 0 1600x1000x24" ctest --preset "$PRESET"
 fi

@@ -14,20 +14,17 @@
 #include <stdexcept>
 
 #include "gran/scenario.hpp"
+#include "text_format.hpp"
 
 namespace gran {
 namespace {
+
+using detail::g17;
 
 std::string sysError(const std::string& what, const std::string& path) {
   return what + " '" + path + "': " + std::strerror(errno);
 }
 
-std::string g17(double v) {
-  if (std::isnan(v)) return "nan";
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
 
 std::uint64_t fnv1a(const unsigned char* p, std::size_t n) {
   std::uint64_t h = 1469598103934665603ULL;

@@ -14,16 +14,14 @@
 #include <sstream>
 
 #include "gran/io.hpp"
+#include "text_format.hpp"
 #include "gran/scenario.hpp"
 
 namespace gran {
 namespace {
 
-std::string g17(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+using detail::g17;
+
 
 }  // namespace
 

@@ -8,15 +8,13 @@
 #include <sstream>
 
 #include "gran/io.hpp"
+#include "text_format.hpp"
 
 namespace gran {
 namespace {
 
-std::string g17(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+using detail::g17;
+
 
 struct Rows {
   ParticleData d;
