@@ -13,20 +13,7 @@
 namespace ui {
 namespace {
 
-std::string xmlEscape(const std::string& s) {
-  std::string o;
-  o.reserve(s.size());
-  for (char c : s) {
-    switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
-    }
-  }
-  return o;
-}
+using gran::xmlEscape;
 
 std::string hex(std::uint32_t c) {
   char b[8];

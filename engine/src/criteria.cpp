@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The reproduction criteria K1-K9 of physics.md §5. See criteria.hpp for the definitions.
 #include "gran/criteria.hpp"
+#include "text_format.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -16,12 +17,7 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string fmt(double v, int prec = 3) {
-  if (std::isnan(v)) return "n/a";
-  char b[48];
-  std::snprintf(b, sizeof b, "%.*g", prec, v);
-  return b;
-}
+std::string fmt(double v, int prec = 3) { return detail::shortNum(v, prec); }
 
 double mean(const std::vector<double>& v) {
   if (v.empty()) return kNaN;

@@ -46,6 +46,21 @@ constexpr std::uint32_t kCheckpointVersion = 1;
 
 }  // namespace
 
+std::string xmlEscape(const std::string& s) {
+  std::string o;
+  o.reserve(s.size());
+  for (const char c : s) {
+    switch (c) {
+      case '&': o += "&amp;"; break;
+      case '<': o += "&lt;"; break;
+      case '>': o += "&gt;"; break;
+      case '"': o += "&quot;"; break;
+      default: o += c;
+    }
+  }
+  return o;
+}
+
 void writeFileAtomic(const std::string& path, const std::string& data) {
   writeFileAtomic(path, std::vector<unsigned char>(data.begin(), data.end()));
 }

@@ -2,6 +2,7 @@
 // Reproduction of Poeschel 1992 Figs. 3-17: scenario runs, criteria, per-figure CSV/SVG/PNG, criteria.json
 // and the REPRODUCTION.md report. See reproduction.hpp.
 #include "gran/reproduction.hpp"
+#include "text_format.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -16,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "gran/io.hpp"
 #include "gran/presets.hpp"
 #include "gran/simulation.hpp"
 
@@ -27,12 +29,7 @@ using criteria::Verdict;
 using json = nlohmann::json;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string fmt(double v, int prec = 4) {
-  if (std::isnan(v)) return "n/a";
-  char b[48];
-  std::snprintf(b, sizeof b, "%.*g", prec, v);
-  return b;
-}
+std::string fmt(double v, int prec = 4) { return detail::shortNum(v, prec); }
 std::string fixed(double v, int digits) {
   if (std::isnan(v)) return "n/a";
   char b[48];
@@ -40,19 +37,6 @@ std::string fixed(double v, int digits) {
   return b;
 }
 
-std::string xmlEscape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
-    }
-  }
-  return o;
-}
 
 std::string figName(int n) {
   char b[16];

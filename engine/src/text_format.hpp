@@ -15,4 +15,12 @@ inline std::string g17(double v) {
   return buf;
 }
 
+/// A short number for messages and reports: `prec` significant digits, "n/a" for NaN.
+inline std::string shortNum(double v, int prec) {
+  if (std::isnan(v)) return "n/a";
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.*g", prec, v);
+  return buf;
+}
+
 }  // namespace gran::detail

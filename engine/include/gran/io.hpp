@@ -18,6 +18,9 @@ void writeFileAtomic(const std::string& path, const std::vector<unsigned char>& 
 /// Reads a whole file; throws std::runtime_error naming the path.
 std::vector<unsigned char> readFileBytes(const std::string& path);
 
+/// Escapes &, <, > and " for XML text and attribute values (SVG and VTK exports).
+std::string xmlEscape(const std::string& s);
+
 using Metadata = std::vector<std::pair<std::string, std::string>>;
 /// Provenance lines for every export: version, preset/scenario, seed, step, time, units, key params.
 Metadata provenance(const Simulation& sim, const std::string& scenarioName);
