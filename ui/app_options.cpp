@@ -22,7 +22,14 @@ std::optional<AppOptions> parseAppOptions(const QStringList& args, int* exitCode
   QCommandLineOption checkpoint("checkpoint", "Continue from a checkpoint file.", "FILE");
   QCommandLineOption seed("seed", "Override the scenario's seed.", "N");
   QCommandLineOption nOpt("n", "Override the number of disks N.", "N");
-  QCommandLineOption measure("measure", "Run for SECONDS, print steps/s and frames/s, exit (benchmarks).", "SECONDS");
+  QCommandLineOption measure("measure",
+                             "Benchmark: measure the same state headless for SECONDS, then displayed for SECONDS after "
+                             "2 s of warm-up; print steps/s, frames/s and the GUI thread's time per frame, exit.",
+                             "SECONDS");
+  QCommandLineOption glFinish("gl-finish", "With --measure: finish GL work after each draw (attributes rasterising "
+                                           "to the draw time; slightly slower).");
+  QCommandLineOption detail("detail", "Level of detail: auto (sticks and then rings dropped for tiny disks) or full.",
+                            "MODE");
   QCommandLineOption steps("steps", "With --screenshot: run N steps first.", "N");
   QCommandLineOption shot("screenshot", "Save a PNG of the main window (after --steps) and exit.", "FILE");
   QCommandLineOption theme("theme", "Colour theme: light or dark.", "THEME");
@@ -30,7 +37,7 @@ std::optional<AppOptions> parseAppOptions(const QStringList& args, int* exitCode
   QCommandLineOption tilted("tilted", "Draw the chute tilted by its angle.");
   QCommandLineOption paused("paused", "Start paused.");
   QCommandLineOption size("size", "Window size WIDTHxHEIGHT (e.g. 1400x900).", "WxH");
-  p.addOptions({nOpt, measure, preset, scenario, checkpoint, seed, steps, shot, theme, color, tilted, paused, size});
+  p.addOptions({nOpt, measure, glFinish, detail, preset, scenario, checkpoint, seed, steps, shot, theme, color, tilted, paused, size});
   p.addPositionalArgument("scenario.json", "Scenario file to open (same as --scenario).", "[scenario.json]");
   auto fail = [&](const QString& msg) -> std::optional<AppOptions> {
     std::fprintf(stderr, "chute-gui: %s\n", qPrintable(msg));
@@ -76,6 +83,10 @@ std::optional<AppOptions> parseAppOptions(const QStringList& args, int* exitCode
     o.measure = p.value(measure).toDouble(&ok);
     if (!ok || !(o.measure > 0)) return fail("--measure expects a positive number of seconds");
   }
+  o.measureGlFinish = p.isSet(glFinish);
+  if (o.measureGlFinish && !(o.measure > 0)) return fail("--gl-finish is only used with --measure SECONDS");
+  o.detail = p.value(detail);
+  if (!o.detail.isEmpty() && o.detail != "auto" && o.detail != "full") return fail("--detail must be auto or full");
   if (p.isSet(steps)) {
     o.steps = p.value(steps).toLongLong(&ok);
     if (!ok || o.steps < 0) return fail("--steps expects a non-negative integer");

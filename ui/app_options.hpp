@@ -19,6 +19,8 @@ struct AppOptions {
   std::optional<std::uint64_t> seed;
   std::optional<int> n;     ///< override the number of disks (the chute length follows the default rule)
   double measure = 0;       ///< > 0: run, measure steps/s and frames/s over this many seconds, print, exit
+  bool measureGlFinish = false;  ///< with measure: glFinish after drawing, so the draw time includes rasterising
+  QString detail;           ///< level of detail for this session: auto or full (empty: remembered choice)
   std::int64_t steps = -1;  ///< with screenshot: steps to run first
   QString screenshot;       ///< save a PNG of the main window and exit
   QString theme;            ///< "light" / "dark" (empty: remembered choice)

@@ -4,6 +4,7 @@
 #include <QApplication>
 #include <QChart>
 #include <QChartView>
+#include <QElapsedTimer>
 #include <QGridLayout>
 #include <QLineSeries>
 #include <QValueAxis>
@@ -123,6 +124,14 @@ void ChartsPanel::fitAxes(Chart& c, bool includeZeroY) {
 
 void ChartsPanel::refresh() {
   if (!isVisible() && m_lastSide > 0) return;  // hidden: nothing to draw
+  QElapsedTimer clock;
+  clock.start();
+  ++m_refreshes;
+  struct Account {
+    QElapsedTimer& c;
+    double& sum;
+    ~Account() { sum += double(c.nsecsElapsed()) * 1e-9; }
+  } account{clock, m_refreshSeconds};
   if (auto side = m_controller->side(); side && side->version != m_lastSide) {
     m_lastSide = side->version;
     // At most ~1000 points per line: more than the chart has pixels, and line series cost per point.
@@ -147,6 +156,10 @@ void ChartsPanel::refresh() {
   if (!f || f->serial == m_lastProfileSerial) return;
   m_lastProfileSerial = f->serial;
   const auto& p = f->profile;
+  // Frames arrive much more often than the windowed profile changes: re-plot only a new profile.
+  const std::array<double, 5> key{p.tStart, p.tEnd, double(p.samples), double(f->x.size()), f->length};
+  if (key == m_lastProfile) return;
+  m_lastProfile = key;
   auto fill = [&](Chart& c, const std::vector<double>& v, bool zero) {
     QList<QPointF> pts;
     for (std::size_t i = 0; i < p.h.size() && i < v.size(); ++i)

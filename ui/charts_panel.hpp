@@ -7,6 +7,7 @@
 #include <QTimer>
 #include <QWidget>
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -35,6 +36,9 @@ public:
   /// Points currently in the series (for tests).
   int energyPoints() const;
   int profilePoints() const;
+  /// Time spent in refresh() so far [s] and its calls (benchmarks; --measure).
+  double refreshSeconds() const { return m_refreshSeconds; }
+  int refreshes() const { return m_refreshes; }
 
 private:
   struct Chart {
@@ -52,6 +56,10 @@ private:
   Chart m_energy, m_density, m_velocity, m_cluster;
   std::vector<Plot> m_plots;
   std::uint64_t m_lastSide = 0, m_lastProfileSerial = 0;  // SideData::version and Frame::serial shown
+  // The profile shown: window, snapshots, N and L (it changes every half window, not every frame).
+  std::array<double, 5> m_lastProfile{-1, -1, -1, -1, -1};
+  double m_refreshSeconds = 0;
+  int m_refreshes = 0;
 };
 
 }  // namespace ui

@@ -8,40 +8,51 @@ namespace ui {
 bool DiskRenderer::initialize() {
   initializeOpenGLFunctions();
   m_disk = std::make_unique<QOpenGLShaderProgram>();
+  m_dot = std::make_unique<QOpenGLShaderProgram>();
   m_line = std::make_unique<QOpenGLShaderProgram>();
   bool ok = m_disk->addShaderFromSourceFile(QOpenGLShader::Vertex, ":/chute/shaders/disk.vert") &&
             m_disk->addShaderFromSourceFile(QOpenGLShader::Fragment, ":/chute/shaders/disk.frag") && m_disk->link();
+  ok = ok && m_dot->addShaderFromSourceFile(QOpenGLShader::Vertex, ":/chute/shaders/dot.vert") &&
+       m_dot->addShaderFromSourceFile(QOpenGLShader::Fragment, ":/chute/shaders/dot.frag") && m_dot->link();
   ok = ok && m_line->addShaderFromSourceFile(QOpenGLShader::Vertex, ":/chute/shaders/line.vert") &&
        m_line->addShaderFromSourceFile(QOpenGLShader::Fragment, ":/chute/shaders/line.frag") && m_line->link();
   if (!ok) {
-    m_log = m_disk->log() + m_line->log();
+    m_log = m_disk->log() + m_dot->log() + m_line->log();
     return false;
   }
   static const float quad[] = {-1, -1, 1, -1, -1, 1, 1, 1};  // triangle strip
   m_quad.create();
   m_quad.bind();
   m_quad.allocate(quad, sizeof quad);
-  for (int l = 0; l < 2; ++l) {
+  for (int l = 0; l < kLayers; ++l) {
+    m_inst[l].create();
+    m_inst[l].setUsagePattern(QOpenGLBuffer::StreamDraw);
+    const auto stride = GLsizei(sizeof(DiskInstance));
+    auto attr = [&](GLuint loc, GLint n, GLenum type, GLboolean norm, std::size_t off, GLuint divisor) {
+      glEnableVertexAttribArray(loc);
+      glVertexAttribPointer(loc, n, type, norm, stride, reinterpret_cast<const void*>(off));
+      glVertexAttribDivisor(loc, divisor);
+    };
     m_vao[l].create();
     m_vao[l].bind();
     m_quad.bind();
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
-    m_inst[l].create();
-    m_inst[l].setUsagePattern(QOpenGLBuffer::StreamDraw);
     m_inst[l].bind();
-    const auto stride = GLsizei(sizeof(DiskInstance));
-    auto attr = [&](GLuint loc, GLint n, GLenum type, GLboolean norm, std::size_t off) {
-      glEnableVertexAttribArray(loc);
-      glVertexAttribPointer(loc, n, type, norm, stride, reinterpret_cast<const void*>(off));
-      glVertexAttribDivisor(loc, 1);
-    };
-    attr(1, 3, GL_FLOAT, GL_FALSE, offsetof(DiskInstance, x));
-    attr(2, 2, GL_FLOAT, GL_FALSE, offsetof(DiskInstance, sx));
-    attr(3, 1, GL_FLOAT, GL_FALSE, offsetof(DiskInstance, outline));
-    attr(4, 4, GL_UNSIGNED_BYTE, GL_TRUE, offsetof(DiskInstance, fill));
-    attr(5, 4, GL_UNSIGNED_BYTE, GL_TRUE, offsetof(DiskInstance, line));
+    attr(1, 3, GL_FLOAT, GL_FALSE, offsetof(DiskInstance, x), 1);
+    attr(2, 2, GL_FLOAT, GL_FALSE, offsetof(DiskInstance, sx), 1);
+    attr(3, 1, GL_FLOAT, GL_FALSE, offsetof(DiskInstance, outline), 1);
+    attr(4, 4, GL_UNSIGNED_BYTE, GL_TRUE, offsetof(DiskInstance, fill), 1);
+    attr(5, 4, GL_UNSIGNED_BYTE, GL_TRUE, offsetof(DiskInstance, line), 1);
     m_vao[l].release();
+    // Points: a plain (non-instanced) draw, one vertex per disk. llvmpipe runs its vertex pipeline once per
+    // instance, so a 1-vertex instance per disk costs several times more than one batch of N vertices.
+    m_pointVao[l].create();
+    m_pointVao[l].bind();
+    m_inst[l].bind();
+    attr(1, 3, GL_FLOAT, GL_FALSE, offsetof(DiskInstance, x), 0);
+    attr(4, 4, GL_UNSIGNED_BYTE, GL_TRUE, offsetof(DiskInstance, fill), 0);
+    m_pointVao[l].release();
   }
   m_lineVao.create();
   m_lineVao.bind();
@@ -57,16 +68,19 @@ bool DiskRenderer::initialize() {
 
 void DiskRenderer::release() {
   if (!m_ready) return;
-  for (int l = 0; l < 2; ++l) {
+  for (int l = 0; l < kLayers; ++l) {
     m_vao[l].destroy();
+    m_pointVao[l].destroy();
     m_inst[l].destroy();
     m_count[l] = 0;
     m_capacity[l] = 0;
+    m_uploads[l] = 0;
   }
   m_lineVao.destroy();
   m_lines.destroy();
   m_quad.destroy();
   m_disk.reset();
+  m_dot.reset();
   m_line.reset();
   m_ready = false;
 }
@@ -75,20 +89,36 @@ void DiskRenderer::upload(Layer layer, const std::vector<DiskInstance>& disks) {
   if (!m_ready) return;
   m_inst[layer].bind();
   const int bytes = int(disks.size() * sizeof(DiskInstance));
-  // Grow the store only when needed (with headroom); otherwise overwrite it in place, so the driver does
-  // not allocate and fault in a fresh buffer ~60 times a second.
-  if (bytes > m_capacity[layer]) {
-    m_capacity[layer] = bytes + bytes / 4;
-    m_inst[layer].allocate(m_capacity[layer]);
-  }
+  // Grow the store only when needed (with headroom). Every upload orphans the storage first: a software GL
+  // (llvmpipe) may still be rasterising the previous frame from it, and overwriting it in place would wait
+  // for that; orphaned, the driver hands out fresh memory and frees the old once the frame is done.
+  if (bytes > m_capacity[layer]) m_capacity[layer] = bytes + bytes / 4;
+  m_inst[layer].allocate(m_capacity[layer]);
   if (bytes > 0) m_inst[layer].write(0, disks.data(), bytes);
   m_inst[layer].release();
   m_count[layer] = disks.size();
+  ++m_uploads[layer];
 }
 
-void DiskRenderer::draw(Layer layer, const QMatrix4x4& clip, float metresPerPixel, float offsetX, float opacity) {
+void DiskRenderer::draw(Layer layer, const QMatrix4x4& clip, float metresPerPixel, float offsetX, float opacity,
+                        DiskDetail detail) {
   if (!m_ready || m_count[layer] == 0) return;
+  if (detail == DiskDetail::Dots) {
+    glEnable(GL_PROGRAM_POINT_SIZE);
+    m_dot->bind();
+    m_dot->setUniformValue("u_clip", clip);
+    m_dot->setUniformValue("u_offsetX", offsetX);
+    m_dot->setUniformValue("u_pixel", metresPerPixel);
+    m_dot->setUniformValue("u_opacity", opacity);
+    m_pointVao[layer].bind();
+    glDrawArrays(GL_POINTS, 0, GLsizei(m_count[layer]));
+    m_pointVao[layer].release();
+    m_dot->release();
+    glDisable(GL_PROGRAM_POINT_SIZE);
+    return;
+  }
   m_disk->bind();
+  m_disk->setUniformValue("u_sticks", detail == DiskDetail::Full ? 1.f : 0.f);
   m_disk->setUniformValue("u_clip", clip);
   m_disk->setUniformValue("u_offsetX", offsetX);
   m_disk->setUniformValue("u_pixel", metresPerPixel);

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "ui/frame_to_instances.hpp"
+#include "ui/level_of_detail.hpp"
 
 namespace ui {
 
@@ -25,25 +26,35 @@ public:
   bool isInitialized() const { return m_ready; }
   QString log() const { return m_log; }
 
-  enum Layer { Mobile = 0, Bed = 1 };
+  enum Layer { Mobile = 0, Bed = 1, Ghost = 2 };  ///< Ghost: the mobile disks of the neighbouring periods in view
+  static constexpr int kLayers = 3;
+  /// Replaces a layer's instances. The buffer's storage is orphaned first (glBufferData with no data,
+  /// then glBufferSubData), so a frame still being rasterised from the old contents never stalls the upload.
   void upload(Layer layer, const std::vector<DiskInstance>& disks);
-  /// Draws a layer; offsetX shifts it by whole periods (ghost copies), opacity fades them.
-  void draw(Layer layer, const QMatrix4x4& clip, float metresPerPixel, float offsetX, float opacity);
+  /// Draws a layer; offsetX shifts it by whole periods (ghost copies), opacity fades them. detail: full
+  /// disks, disks without sticks, or one point per disk (level_of_detail.hpp).
+  void draw(Layer layer, const QMatrix4x4& clip, float metresPerPixel, float offsetX, float opacity,
+            DiskDetail detail = DiskDetail::Full);
   /// Draws line segments (pairs of world points) in one colour.
   void drawLines(const std::vector<float>& xy, const QMatrix4x4& clip, const QColor& color);
   std::size_t count(Layer layer) const { return m_count[layer]; }
+  /// Uploads done per layer since initialize() (tests: the view uploads only when something changed).
+  int uploads(Layer layer) const { return m_uploads[layer]; }
 
 private:
   bool m_ready = false;
   QString m_log;
-  std::unique_ptr<QOpenGLShaderProgram> m_disk, m_line;
+  std::unique_ptr<QOpenGLShaderProgram> m_disk, m_dot, m_line;
   QOpenGLBuffer m_quad{QOpenGLBuffer::VertexBuffer};
-  QOpenGLBuffer m_inst[2] = {QOpenGLBuffer(QOpenGLBuffer::VertexBuffer), QOpenGLBuffer(QOpenGLBuffer::VertexBuffer)};
-  QOpenGLVertexArrayObject m_vao[2];
+  QOpenGLBuffer m_inst[kLayers] = {QOpenGLBuffer(QOpenGLBuffer::VertexBuffer), QOpenGLBuffer(QOpenGLBuffer::VertexBuffer),
+                                   QOpenGLBuffer(QOpenGLBuffer::VertexBuffer)};
+  QOpenGLVertexArrayObject m_vao[kLayers];       // instanced quads: one instance per disk
+  QOpenGLVertexArrayObject m_pointVao[kLayers];  // the same buffer read per vertex: one point per disk
   QOpenGLBuffer m_lines{QOpenGLBuffer::VertexBuffer};
   QOpenGLVertexArrayObject m_lineVao;
-  std::size_t m_count[2] = {0, 0};
-  int m_capacity[2] = {0, 0};  // bytes allocated in each instance buffer
+  std::size_t m_count[kLayers] = {0, 0, 0};
+  int m_capacity[kLayers] = {0, 0, 0};  // bytes allocated in each instance buffer
+  int m_uploads[kLayers] = {0, 0, 0};
 };
 
 }  // namespace ui

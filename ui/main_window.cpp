@@ -37,6 +37,7 @@
 #include "gran/trajectory.hpp"
 #include "gran/presets.hpp"
 #include "gran/scenario.hpp"
+#include "ui/benchmark.hpp"
 #include "ui/charts_panel.hpp"
 #include "ui/control_panel.hpp"
 #include "ui/sim_controller.hpp"
@@ -149,6 +150,11 @@ MainWindow::MainWindow(const AppOptions& options, QWidget* parent)
     m_viewport->setTilted(true);
   }
   if (!options.theme.isEmpty()) setTheme(themeFromString(options.theme));
+  if (!options.detail.isEmpty()) {
+    const int d = options.detail == "full" ? 1 : 0;
+    m_detailGroup->actions().at(d)->setChecked(true);
+    m_viewport->setDetailMode(DetailMode(d));
+  }
   if (options.size.isValid()) resize(options.size);
   if (!options.screenshot.isEmpty()) startScript(std::max<std::int64_t>(0, options.steps), options.screenshot);
   else if (options.measure > 0) startMeasure(options.measure);
@@ -196,6 +202,17 @@ void MainWindow::buildActions() {
   });
   m_ghosts->setCheckable(true);
   m_ghosts->setChecked(true);
+  m_detailGroup = new QActionGroup(this);
+  for (int i = 0; i < 2; ++i) {
+    QAction* a = act(i == 0 ? "&Automatic (fewer details for tiny disks)" : "&Full detail", {}, [this, i] {
+      m_viewport->setDetailMode(DetailMode(i));
+      if (!m_scripted) QSettings().setValue("view/detail", i);
+    }, i == 0 ? "Sticks hidden below 3 px of radius, plain dots below 1.5 px: keeps 100,000 disks fluid" : "");
+    a->setCheckable(true);
+    a->setData(i);
+    m_detailGroup->addAction(a);
+  }
+  m_detailGroup->actions().first()->setChecked(true);
   m_presentation = act("&Presentation mode", QKeySequence::FullScreen, [this] { togglePresentation(m_presentation->isChecked()); },
                        "Full screen, larger text, side panels hidden");
   if (m_presentation->shortcut().isEmpty()) m_presentation->setShortcut(Qt::Key_F11);
@@ -339,6 +356,7 @@ void MainWindow::buildMenus() {
   view->addAction(m_bold);
   view->addAction(m_ghosts);
   view->addAction(m_tilted);
+  view->addMenu("&Level of detail")->addActions(m_detailGroup->actions());
   view->addSeparator();
   view->addAction(act("&Fit to view", Qt::Key_F, [this] { m_viewport->fitToView(); }));
   view->addAction(act("Zoom &in", QKeySequence::ZoomIn, [this] { m_viewport->zoomIn(); }));
@@ -699,6 +717,9 @@ void MainWindow::restoreSettings() {
   if (c >= 0 && c < 4) m_colorGroup->actions().at(c)->setChecked(true);
   if (m >= 0 && m < 2) m_mapGroup->actions().at(m)->setChecked(true);
   applyViewStyle();
+  const int d = m_scripted ? 0 : s.value("view/detail", 0).toInt();
+  if (d >= 0 && d < 2) m_detailGroup->actions().at(d)->setChecked(true);
+  m_viewport->setDetailMode(DetailMode(std::clamp(d, 0, 1)));
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {
@@ -712,26 +733,10 @@ void MainWindow::closeEvent(QCloseEvent* e) {
 }
 
 void MainWindow::startMeasure(double seconds) {
-  // Benchmark mode: 2 s of warm-up, then count simulated steps and painted frames over `seconds` while
-  // the view and the charts run as usual; print one line and exit.
+  // Benchmark mode (ui/benchmark.hpp): headless reference, then the displayed run; prints and exits.
   m_scripted = true;
-  QTimer::singleShot(2000, this, [this, seconds] {
-    auto f0 = m_viewport->shownFrame();
-    const std::int64_t s0 = f0 ? f0->step : 0;
-    const int fr0 = m_viewport->framesPainted();
-    auto clock = std::make_shared<QElapsedTimer>();
-    clock->start();
-    QTimer::singleShot(int(seconds * 1000), this, [this, s0, fr0, clock] {
-      const double wall = clock->elapsed() / 1000.0;
-      auto f = m_viewport->shownFrame();
-      const std::int64_t s1 = f ? f->step : 0;
-      std::printf("n=%zu steps=%lld wall_s=%.2f steps_per_s=%.0f frames_per_s=%.1f\n", f ? f->x.size() : 0,
-                  static_cast<long long>(s1 - s0), wall, (s1 - s0) / wall,
-                  (m_viewport->framesPainted() - fr0) / wall);
-      std::fflush(stdout);
-      QApplication::exit(0);
-    });
-  });
+  m_viewport->setFinishEachFrame(m_options.measureGlFinish);
+  (new Benchmark(m_controller.get(), m_viewport, m_charts, seconds, this))->start();
 }
 
 void MainWindow::startScript(std::int64_t steps, const QString& path) {

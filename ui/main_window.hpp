@@ -83,6 +83,7 @@ private:
   // actions
   QAction *m_play, *m_step, *m_stepN, *m_reset, *m_presentation, *m_tilted, *m_sticks, *m_bold, *m_ghosts;
   QActionGroup *m_colorGroup, *m_mapGroup, *m_themeGroup;
+  QActionGroup* m_detailGroup = nullptr;  // View > Level of detail (automatic / full)
   Theme m_theme = Theme::Light;
   QString m_scenarioName = "demo";
   QByteArray m_stateBeforePresentation;

@@ -8,18 +8,31 @@
 #include <cmath>
 #include <optional>
 
+#include <time.h>
+
 #include "ui/energy_series.hpp"
+#include "ui/frame_pacing.hpp"
 #include "ui/profile_window.hpp"
 
 namespace ui {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-constexpr auto kFramePeriod = std::chrono::milliseconds(16);  // ~60 frames/s, independent of the step rate
+constexpr FramePacing kPacing;  // frames: when the display took the last one, <= ~60/s (frame_pacing.hpp)
 constexpr auto kSidePeriod = std::chrono::milliseconds(100);  // ~10 Hz for charts and provenance
 constexpr double kBatchSeconds = 0.004;                       // wall time per step() call: keeps commands snappy
 
 double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+}  // namespace
+
+std::int64_t threadCpuNanoseconds() {
+  timespec ts{};
+  if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts) != 0) return 0;
+  return std::int64_t(ts.tv_sec) * 1000000000 + ts.tv_nsec;
+}
+
+namespace {
 
 std::int64_t stepsFor(double seconds, double dt) {
   return std::max<std::int64_t>(1, std::llround(seconds / dt));
@@ -48,6 +61,9 @@ struct SimController::Worker {
   double stepsPerSecond = 0;
   bool dirty = true;      // something changed since the last frame
   bool sideDirty = true;  // ... since the last SideData
+  bool commandSinceFrame = true;  // a command was applied since the last frame: recompute its diagnostics
+  std::shared_ptr<const gran::Frame> lastPublished;  // diagnostics and bed are reused from it (same run only)
+  Clock::time_point lastDiagnostics;
 
   void anchor() {
     wallAnchor = Clock::now();
@@ -67,9 +83,10 @@ struct SimController::Worker {
     energy.add({sim->stepCount(), sim->time(), e.translational, e.rotational, e.potential, e.elastic, e.dissipated,
                 c.count, c.largest, c.fraction});
   }
-  std::shared_ptr<gran::Frame> makeFrame() {
+  /// reuse: copy the diagnostics (and an unchanged bed) from the last published frame.
+  std::shared_ptr<gran::Frame> makeFrame(bool reuse = false) {
     auto f = std::make_shared<gran::Frame>();
-    gran::fillFrame(*sim, *f);
+    gran::fillFrame(*sim, *f, reuse && lastPublished ? lastPublished.get() : nullptr);
     f->serial = ++serial;
     f->profile = profile.current();
     f->stepsPerSecond = stepsPerSecond;
@@ -152,6 +169,7 @@ void SimController::run(std::stop_token st) {
                               Qt::QueuedConnection);
   };
   auto replaced = [&] {
+    w.lastPublished.reset();  // a new run: its bed version and diagnostics start afresh
     w.status.clear();
     w.pendingSteps = 0;
     w.stepsAtLastFrame = w.sim->stepCount();
@@ -228,6 +246,7 @@ void SimController::run(std::stop_token st) {
               }
             }
             w.dirty = w.sideDirty = true;
+            w.commandSinceFrame = true;
           } catch (const std::exception& e) {
             fail(e.what());
           }
@@ -263,8 +282,13 @@ void SimController::run(std::stop_token st) {
       n = std::min({n, w.energy.stepsToNext(s0), w.profile.stepsToNext(s0)});
       if (n > 0) {
         const auto t0 = Clock::now();
+        const std::int64_t cpu0 = threadCpuNanoseconds();
         const gran::StepResult r = w.sim->step(n);
+        m_stepCpuNs.fetch_add(threadCpuNanoseconds() - cpu0, std::memory_order_relaxed);
         const double el = seconds(Clock::now() - t0);
+        m_stepNs.fetch_add(std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - t0).count(),
+                           std::memory_order_relaxed);
+        m_stepsDone.fetch_add(r.stepsDone, std::memory_order_relaxed);
         if (r.stepsDone > 0) w.secondsPerStep = 0.7 * w.secondsPerStep + 0.3 * el / double(r.stepsDone);
         if (w.pendingSteps > 0) {
           w.pendingSteps = std::max<std::int64_t>(0, w.pendingSteps - r.stepsDone);
@@ -294,16 +318,24 @@ void SimController::run(std::stop_token st) {
     if (!w.sim) continue;
     const auto t = Clock::now();
     const bool idle = !w.running && w.pendingSteps == 0;
-    // While idle every change is published at once; while running at most every kFramePeriod.
-    if (w.dirty && (idle || t - w.lastFrame >= kFramePeriod)) {
+    // While idle every change is published at once; while running when the display took the last frame.
+    if (kPacing.shouldPublish(w.dirty, idle, m_mailbox.consumed(), t - w.lastFrame)) {
       const double span = seconds(t - w.lastFrame);
       const std::int64_t steps = w.sim->stepCount() - w.stepsAtLastFrame;
       if (span > 0 && span < 1.0 && steps >= 0) w.stepsPerSecond = 0.8 * w.stepsPerSecond + 0.2 * steps / span;
       if (idle) w.stepsPerSecond = 0;
       w.stepsAtLastFrame = w.sim->stepCount();
       w.lastFrame = t;
-      m_mailbox.publish(w.makeFrame());
+      const bool reuse = kPacing.reuseDiagnostics(idle, w.commandSinceFrame, t - w.lastDiagnostics);
+      if (!reuse) w.lastDiagnostics = t;
+      std::shared_ptr<const gran::Frame> f = w.makeFrame(reuse);
+      w.lastPublished = f;
+      m_mailbox.publish(std::move(f));
+      m_framesPublished.fetch_add(1, std::memory_order_relaxed);
+      m_frameBuildNs.fetch_add(std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - t).count(),
+                               std::memory_order_relaxed);
       w.dirty = false;
+      w.commandSinceFrame = false;
     }
     if (w.sideDirty && (idle || t - w.lastSide >= kSidePeriod)) {
       std::shared_ptr<const SideData> s = w.makeSide();

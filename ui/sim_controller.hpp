@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Owns the simulation thread. GUI -> sim: a mutex-protected command queue drained between step batches.
-// Sim -> GUI: immutable frames through gran::FrameMailbox (latest wins, at most ~60 per second) and a small
+// Sim -> GUI: immutable frames through gran::FrameMailbox (latest wins, built only when the display took the
+// previous one, at most ~60 per second; frame_pacing.hpp) and a small
 // SideData record (energy series, provenance) at ~10 Hz. The GUI pulls both on its own timers; the only
 // signals are rare state changes. No lock is held while stepping or drawing.
 #pragma once
@@ -33,6 +34,18 @@ struct SideData {
   std::string scenarioName;
   std::vector<std::string> warnings;       ///< Simulation::warnings()
   bool running = false;
+};
+
+/// CPU time of the calling thread [ns] (benchmarks: separates scheduling from the cost of the work).
+std::int64_t threadCpuNanoseconds();
+
+/// Counters of the simulation thread since it started (benchmarks: --measure).
+struct SimStats {
+  std::int64_t steps = 0;            ///< steps done
+  double stepSeconds = 0;            ///< wall time inside Simulation::step()
+  double stepCpuSeconds = 0;         ///< the sim thread's CPU time inside Simulation::step()
+  std::int64_t framesPublished = 0;  ///< frames built for the display
+  double frameSeconds = 0;           ///< wall time building them (fillFrame and the profile copy)
 };
 
 /// A consistent picture of one instant, taken on the sim thread (for exports).
@@ -77,6 +90,13 @@ public:
 
   // --- state (any thread) ---
   std::shared_ptr<const gran::Frame> latestFrame() const { return m_mailbox.latest(); }
+  /// latestFrame() for the display: marks the frame as taken, which lets the sim thread build the next
+  /// one (frames are built only as fast as they are shown; frame_pacing.hpp).
+  std::shared_ptr<const gran::Frame> takeFrame() { return m_mailbox.take(); }
+  SimStats stats() const {
+    return {m_stepsDone.load(), 1e-9 * double(m_stepNs.load()), 1e-9 * double(m_stepCpuNs.load()),
+            m_framesPublished.load(), 1e-9 * double(m_frameBuildNs.load())};
+  }
   std::shared_ptr<const SideData> side() const;
   bool isRunning() const { return m_running.load(); }
 
@@ -103,6 +123,7 @@ private:
   std::vector<Command> m_queue;
   bool m_stop = false;
   std::atomic<bool> m_running{false};
+  std::atomic<std::int64_t> m_stepsDone{0}, m_stepNs{0}, m_stepCpuNs{0}, m_framesPublished{0}, m_frameBuildNs{0};
 
   std::unique_ptr<Worker> m_worker;  // state touched only by the sim thread
   std::jthread m_thread;             // last member: started after, joined before everything above

@@ -8,11 +8,20 @@
 #include <QSurfaceFormat>
 #include <QWheelEvent>
 
+#include <array>
+#include <chrono>
 #include <cmath>
 
 #include "ui/sim_controller.hpp"
 
 namespace ui {
+namespace {
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
 
 ViewportWidget::ViewportWidget(SimController* controller, QWidget* parent)
     : QOpenGLWidget(parent), m_controller(controller) {
@@ -44,6 +53,11 @@ void ViewportWidget::setViewStyle(const ViewStyle& s) {
   m_style = s;
   m_overlayDirty = true;
   m_styleDirty = true;
+  update();
+}
+
+void ViewportWidget::setDetailMode(DetailMode m) {
+  m_detailMode = m;
   update();
 }
 
@@ -85,7 +99,7 @@ void ViewportWidget::poll() {
     m_fps = m_fpsCount * 1000.0 / double(m_fpsClock.restart());
     m_fpsCount = 0;
   }
-  auto f = m_controller->latestFrame();
+  auto f = m_controller->takeFrame();
   if (!f || (m_frame && f->serial == m_frame->serial)) return;
   const bool first = !m_frame || f->length != m_frame->length || f->step < m_frame->step;
   m_frame = std::move(f);
@@ -104,6 +118,7 @@ void ViewportWidget::initializeGL() {
   m_uploadedSerial = 0;
   m_uploadedBed = -1;
   m_styleDirty = true;
+  m_cullDirty = true;
 }
 
 void ViewportWidget::resizeGL(int, int) {
@@ -111,11 +126,17 @@ void ViewportWidget::resizeGL(int, int) {
 }
 
 void ViewportWidget::paintGL() {
+  using Clock = std::chrono::steady_clock;
+  const auto paintStart = Clock::now();
+  ++m_timings.paints;
   const QSizeF sz = size();
   const ViewTransform t = transform();
   if (m_frame && (m_frame->serial != m_uploadedSerial || m_styleDirty)) {
+    const auto t0 = Clock::now();
     frameToInstances(*m_frame, m_style, m_instances);
-    if (!m_glFailed) m_renderer.upload(DiskRenderer::Mobile, m_instances.disks);
+    m_timings.instances += secondsSince(t0);
+    m_cullDirty = true;
+    ++m_timings.newFrames;
     m_uploadedSerial = m_frame->serial;
     m_styleDirty = false;
     ++m_fpsCount;
@@ -144,9 +165,11 @@ void ViewportWidget::paintGL() {
     }
     QPainter p(this);
     p.drawImage(QPointF(0, 0), img);
+    m_timings.paint += secondsSince(paintStart);
     return;
   }
 
+  const auto drawStart = Clock::now();
   const QColor bg = m_options.background;
   QOpenGLFunctions* gl = context()->functions();
   gl->glClearColor(bg.redF(), bg.greenF(), bg.blueF(), 1.0f);
@@ -158,14 +181,51 @@ void ViewportWidget::paintGL() {
   const QMatrix4x4 clip = t.clipMatrix(sz);
   const float mpp = float(1.0 / (t.scale * devicePixelRatioF()));
   const float L = float(m_frame->length);
-  if (m_options.ghosts && L > 0) {
-    for (float off : {-L, L}) {
-      m_renderer.draw(DiskRenderer::Bed, clip, mpp, off, float(kGhostAlpha));
-      m_renderer.draw(DiskRenderer::Mobile, clip, mpp, off, float(kGhostAlpha));
+  // Level of detail from the nominal radius on screen; the user's stick setting is already in the instances.
+  const DiskDetail detail = diskDetail(m_detailMode, m_frame->radius / double(mpp));
+  const DiskDetail bedDetail = detail == DiskDetail::Dots ? DiskDetail::Dots : DiskDetail::NoSticks;
+  m_lastDetail = detail;
+  // Only the period copies that reach into the view (zoomed in, the ghosts are usually off-screen).
+  double v0 = 0, v1 = 0;
+  {
+    const QPointF c[4] = {t.toWorld({0, 0}, sz), t.toWorld({sz.width(), 0}, sz), t.toWorld({0, sz.height()}, sz),
+                          t.toWorld({sz.width(), sz.height()}, sz)};
+    v0 = v1 = c[0].x();
+    for (const QPointF& q : c) {
+      v0 = std::min(v0, q.x());
+      v1 = std::max(v1, q.x());
     }
   }
-  m_renderer.draw(DiskRenderer::Bed, clip, mpp, 0.f, 1.f);
-  m_renderer.draw(DiskRenderer::Mobile, clip, mpp, 0.f, 1.f);
+  double w0 = 0, w1 = 0;
+  {
+    const QPointF c[4] = {t.toWorld({0, 0}, sz), t.toWorld({sz.width(), 0}, sz), t.toWorld({0, sz.height()}, sz),
+                          t.toWorld({sz.width(), sz.height()}, sz)};
+    w0 = w1 = c[0].y();
+    for (const QPointF& q : c) {
+      w0 = std::min(w0, q.y());
+      w1 = std::max(w1, q.y());
+    }
+  }
+  // The GPU gets only the disks in view (and the ghosts' seam strips), re-culled when the frame or the
+  // view changes; an unchanged picture uploads nothing.
+  const std::array<double, 7> cullKey{t.cx, t.cz, t.scale, t.tilt, sz.width(), sz.height(), m_options.ghosts ? 1.0 : 0.0};
+  if (m_cullDirty || cullKey != m_cullKey) {
+    auto t0 = Clock::now();
+    cullToView(m_instances.disks, v0, v1, w0, w1, L, m_options.ghosts, m_visible, m_ghostVisible);
+    m_timings.instances += secondsSince(t0);
+    t0 = Clock::now();
+    m_renderer.upload(DiskRenderer::Mobile, m_visible);
+    m_renderer.upload(DiskRenderer::Ghost, m_ghostVisible);
+    m_timings.upload += secondsSince(t0);
+    m_cullKey = cullKey;
+    m_cullDirty = false;
+  }
+  const double margin = 2.0 * m_frame->radius;
+  for (const float off : visiblePeriodOffsets(v0, v1, -margin, L + margin, L, m_options.ghosts))
+    if (off != 0.f) m_renderer.draw(DiskRenderer::Bed, clip, mpp, off, float(kGhostAlpha), bedDetail);
+  m_renderer.draw(DiskRenderer::Ghost, clip, mpp, 0.f, float(kGhostAlpha), detail);
+  m_renderer.draw(DiskRenderer::Bed, clip, mpp, 0.f, 1.f, bedDetail);
+  if (!qEnvironmentVariableIsSet("CHUTE_PROBE_NO_MOBILE")) m_renderer.draw(DiskRenderer::Mobile, clip, mpp, 0.f, 1.f, detail);
   gl->glDisable(GL_BLEND);
 
   // Seams in GL, exact for every frame.
@@ -185,6 +245,9 @@ void ViewportWidget::paintGL() {
   // Qt 6.4 destroys after the GL context at exit (crash in QOpenGLTextureGlyphCache). The image is redrawn
   // at most ~10 times a second (or when the view changes): an unchanged QImage keeps its cached texture,
   // so most frames upload nothing.
+  if (m_finishEachFrame) gl->glFinish();
+  m_timings.draw += secondsSince(drawStart);
+  const auto overlayStart = Clock::now();
   const qreal dpr = devicePixelRatioF();
   const QSize px = (sz * dpr).toSize();
   const bool viewChanged = t.cx != m_overlayView.cx || t.cz != m_overlayView.cz || t.scale != m_overlayView.scale ||
@@ -199,13 +262,22 @@ void ViewportWidget::paintGL() {
       op.setRenderHint(QPainter::Antialiasing);
       paintOverlays(op, sz, t, m_instances, *m_frame, m_options);
     }
+    m_overlayBands = opaqueRowBands(m_overlay);
     m_overlayView = t;
     m_overlaySerial = m_frame->serial;
     m_overlayDirty = false;
     m_overlayClock.restart();
   }
   QPainter p(this);
-  p.drawImage(QPointF(0, 0), m_overlay);
+  // Only the strips with something on them: the rest of the image is transparent.
+  for (const auto& [y0, y1] : m_overlayBands) {
+    const QRect src(0, y0, m_overlay.width(), y1 - y0);
+    p.drawImage(QRectF(0, y0 / dpr, m_overlay.width() / dpr, (y1 - y0) / dpr), m_overlay, src);
+  }
+  p.end();
+  if (m_finishEachFrame) gl->glFinish();
+  m_timings.overlay += secondsSince(overlayStart);
+  m_timings.paint += secondsSince(paintStart);
 }
 
 void ViewportWidget::mousePressEvent(QMouseEvent* e) {

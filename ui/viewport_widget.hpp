@@ -10,10 +10,13 @@
 #include <QOpenGLWidget>
 #include <QTimer>
 
+#include <array>
 #include <memory>
+#include <vector>
 
 #include "ui/disk_renderer.hpp"
 #include "ui/frame_to_instances.hpp"
+#include "ui/level_of_detail.hpp"
 #include "ui/scene_painter.hpp"
 #include "ui/view_transform.hpp"
 
@@ -41,6 +44,27 @@ public:
   std::shared_ptr<const gran::Frame> shownFrame() const { return m_frame; }
   /// False if the GL shaders could not be built (the view then falls back to QPainter).
   bool glReady() const { return m_renderer.isInitialized(); }
+  DetailMode detailMode() const { return m_detailMode; }
+  void setDetailMode(DetailMode m);
+  /// What the last painted frame drew for the mobile disks (automatic level of detail).
+  DiskDetail lastDetail() const { return m_lastDetail; }
+  /// Instance uploads of the mobile disks and of the bed so far (tests).
+  int mobileUploads() const { return m_renderer.uploads(DiskRenderer::Mobile); }
+  int bedUploads() const { return m_renderer.uploads(DiskRenderer::Bed); }
+
+  /// GUI-thread time per painted frame, summed (benchmarks; --measure).
+  struct Timings {
+    int paints = 0;          ///< paintGL calls
+    int newFrames = 0;       ///< ... with a new frame
+    double instances = 0;    ///< frameToInstances and the culling to the view (cullToView) [s]
+    double upload = 0;       ///< instance uploads [s]
+    double draw = 0;         ///< GL draw calls (with glFinish when finishEachFrame: the rasterisation too) [s]
+    double overlay = 0;      ///< overlay image and its draw [s]
+    double paint = 0;        ///< whole paintGL [s]
+  };
+  const Timings& timings() const { return m_timings; }
+  /// Benchmarks: glFinish() after the draw calls, so Timings::draw includes the software rasteriser's work.
+  void setFinishEachFrame(bool on) { m_finishEachFrame = on; }
 
 public slots:
   void fitToView();
@@ -84,6 +108,7 @@ private:
   QPoint m_lastMouse;
   bool m_dragging = false;
   QImage m_overlay;  // scale bar, colour bar, legend (raster-painted, see paintGL)
+  std::vector<std::pair<int, int>> m_overlayBands;  // its rows with something drawn [device px]
   ViewTransform m_overlayView;
   std::uint64_t m_overlaySerial = 0;
   bool m_overlayDirty = true;
@@ -92,6 +117,13 @@ private:
   int m_fpsCount = 0;
   int m_framesPainted = 0;
   double m_fps = 0;
+  DetailMode m_detailMode = DetailMode::Automatic;
+  DiskDetail m_lastDetail = DiskDetail::Full;
+  Timings m_timings;
+  std::vector<DiskInstance> m_visible, m_ghostVisible;  // what was uploaded: the disks in view (cullToView)
+  std::array<double, 7> m_cullKey{};                    // the view they were culled for
+  bool m_cullDirty = true;
+  bool m_finishEachFrame = false;
 };
 
 }  // namespace ui

@@ -38,24 +38,43 @@ struct Frame {
 };
 
 /// Fills a frame from a simulation (the caller sets serial, profile, stepsPerSecond, status).
-void fillFrame(const Simulation& sim, Frame& f);
+/// With `reuse` (an earlier frame of the same simulation), the whole-state diagnostics (energies(),
+/// stability(): each a pass over every contact, about as costly as a third of a step) are copied from it
+/// instead of recomputed, and so is the bed when its bedVersion is unchanged. The live view publishes
+/// tens of frames a second; the status bar reads the diagnostics four times a second.
+void fillFrame(const Simulation& sim, Frame& f, const Frame* reuse = nullptr);
 
 /// Single-slot, latest-wins exchange. publish() from the producer, latest() from any thread.
 /// The lock is held only to swap a shared_ptr: never while stepping or drawing.
+/// The display calls take() instead of latest(): it marks the frame as shown, so the producer can wait for
+/// that before it spends time on the next one (consumed()) instead of building frames nobody draws.
 class FrameMailbox {
 public:
   void publish(std::shared_ptr<const Frame> f) {
     std::lock_guard<std::mutex> lock(m_mutex);
     m_frame = std::move(f);
+    m_taken = false;
   }
   std::shared_ptr<const Frame> latest() const {
     std::lock_guard<std::mutex> lock(m_mutex);
     return m_frame;
   }
+  /// latest(), and marks it as taken by the display.
+  std::shared_ptr<const Frame> take() {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    m_taken = true;
+    return m_frame;
+  }
+  /// True once the display has taken the newest frame (or when there is none yet).
+  bool consumed() const {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    return m_taken || !m_frame;
+  }
 
 private:
   mutable std::mutex m_mutex;
   std::shared_ptr<const Frame> m_frame;
+  bool m_taken = false;
 };
 
 }  // namespace gran

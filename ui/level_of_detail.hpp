@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: MIT
+// Level of detail for the live view (pure, unit-tested). At N = 100,000 with the whole chute in view a
+// disk is a fraction of a pixel: its ring and stick cannot be seen, and in a software GL (Mesa llvmpipe)
+// two triangles and a fragment shader per sub-pixel disk cost more than the picture is worth. Automatic
+// detail hides the velocity sticks once a disk is too small for one to be read, and draws each disk as a
+// single point of its fill colour once it is smaller than a couple of pixels. Full detail always draws
+// everything. Exports (PNG, SVG) always draw full detail.
+#pragma once
+
+#include <QImage>
+
+#include <utility>
+#include <vector>
+
+#include "ui/frame_to_instances.hpp"
+
+namespace ui {
+
+enum class DetailMode { Automatic, Full };
+
+/// What the view draws for the disks of a frame.
+enum class DiskDetail {
+  Full,      ///< disk, ring and velocity stick
+  NoSticks,  ///< disk and ring
+  Dots,      ///< one point per disk, fill colour only
+};
+
+constexpr double kSticksFromPixels = 3.0;  ///< radius [device px] from which sticks are drawn (automatic)
+constexpr double kDiskFromPixels = 1.5;    ///< radius [device px] from which disks are drawn as disks
+
+/// radiusPixels: the nominal disk radius on screen [device pixels].
+DiskDetail diskDetail(DetailMode mode, double radiusPixels);
+
+/// The period copies (offsets in multiples of L: -L, 0, +L) that can be seen: the copy of the scene's x
+/// range [x0, x1] (world, [m]) shifted by the offset overlaps the visible x range [v0, v1]. Ghosts off:
+/// only 0 (always drawn, so an empty view still shows the period itself).
+std::vector<float> visiblePeriodOffsets(double v0, double v1, double x0, double x1, double length, bool ghosts);
+
+/// The disks the view can see, for the GPU: those of `all` whose circle overlaps the world rectangle
+/// [v0x, v1x] x [v0z, v1z] go to `main`; with ghosts, the copies shifted by -L and +L that overlap it go to
+/// `ghost` (x already shifted). A software GL spends its time per vertex even on disks it then clips away,
+/// so at N = 100,000 drawing only what is in view (plus a seam's width of ghosts, instead of two whole
+/// extra periods) is what keeps the frame rate. Returns the number of disks kept in both lists.
+std::size_t cullToView(const std::vector<DiskInstance>& all, double v0x, double v1x, double v0z, double v1z,
+                       double length, bool ghosts, std::vector<DiskInstance>& main, std::vector<DiskInstance>& ghost);
+
+/// Rows [first, last) of an ARGB32/RGBA8888 premultiplied image that contain a pixel with alpha > 0,
+/// merged into bands (gaps of fewer than `gap` rows are closed). The overlays (labels, scale bar, colour
+/// bar) cover a few strips of the view: drawing only those strips instead of the whole transparent image
+/// saves a full-view blend per frame in a software GL.
+std::vector<std::pair<int, int>> opaqueRowBands(const QImage& img, int gap = 8);
+
+}  // namespace ui
