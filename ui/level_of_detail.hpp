@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "ui/frame_to_instances.hpp"
+#include "ui/view_transform.hpp"
 
 namespace ui {
 
@@ -43,6 +44,18 @@ std::vector<float> visiblePeriodOffsets(double v0, double v1, double x0, double 
 /// extra periods) is what keeps the frame rate. Returns the number of disks kept in both lists.
 std::size_t cullToView(const std::vector<DiskInstance>& all, double v0x, double v1x, double v0z, double v1z,
                        double length, bool ghosts, std::vector<DiskInstance>& main, std::vector<DiskInstance>& ghost);
+
+/// The "dots" level on the CPU: each disk becomes a small square of its fill colour in `img` (device pixels,
+/// Format_RGBA8888_Premultiplied, dpr = device pixels per logical pixel), blended over what is there with
+/// its coverage (disk area over square area, at most 1) times `opacity`, so a packed pile looks as dense as
+/// it is. Disks shifted by offsetX [m]. One pixel write per sub-pixel disk: at N = 100,000 this takes about
+/// a millisecond, where a software GL spends tens of milliseconds pushing 100,000 points through its
+/// vertex pipeline. Returns the number of disks that landed in the image.
+/// colour: the fill, or the outline colour (plain mode: a sub-pixel disk in the full drawing is all outline,
+/// since the ring is never thinner than a pixel, so dots match what full detail shows).
+enum class DotColour { Fill, Line };
+std::size_t rasterizeDots(QImage& img, const std::vector<DiskInstance>& disks, const ViewTransform& t, double dpr,
+                          float opacity, float offsetX = 0.f, DotColour colour = DotColour::Fill);
 
 /// Rows [first, last) of an ARGB32/RGBA8888 premultiplied image that contain a pixel with alpha > 0,
 /// merged into bands (gaps of fewer than `gap` rows are closed). The overlays (labels, scale bar, colour

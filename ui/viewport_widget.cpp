@@ -69,6 +69,7 @@ void ViewportWidget::setTilted(bool on) {
 void ViewportWidget::setSceneOptions(const SceneOptions& o) {
   m_options = o;
   m_overlayDirty = true;
+  m_cullDirty = true;  // ghosts and the background are part of the culled lists and of the dots image
   update();
 }
 
@@ -147,6 +148,7 @@ void ViewportWidget::paintGL() {
     m_bed = bedToInstances(*m_frame);
     if (!m_glFailed) m_renderer.upload(DiskRenderer::Bed, m_bed);
     m_uploadedBed = m_frame->bedVersion;
+    m_cullDirty = true;
   }
 
   if (m_glFailed || !m_frame) {
@@ -183,49 +185,69 @@ void ViewportWidget::paintGL() {
   const float L = float(m_frame->length);
   // Level of detail from the nominal radius on screen; the user's stick setting is already in the instances.
   const DiskDetail detail = diskDetail(m_detailMode, m_frame->radius / double(mpp));
-  const DiskDetail bedDetail = detail == DiskDetail::Dots ? DiskDetail::Dots : DiskDetail::NoSticks;
   m_lastDetail = detail;
-  // Only the period copies that reach into the view (zoomed in, the ghosts are usually off-screen).
-  double v0 = 0, v1 = 0;
+  const bool dots = detail == DiskDetail::Dots;
+  // The world rectangle in view (axis-aligned around the possibly tilted screen).
+  double v0 = 0, v1 = 0, w0 = 0, w1 = 0;
   {
     const QPointF c[4] = {t.toWorld({0, 0}, sz), t.toWorld({sz.width(), 0}, sz), t.toWorld({0, sz.height()}, sz),
                           t.toWorld({sz.width(), sz.height()}, sz)};
     v0 = v1 = c[0].x();
+    w0 = w1 = c[0].y();
     for (const QPointF& q : c) {
       v0 = std::min(v0, q.x());
       v1 = std::max(v1, q.x());
-    }
-  }
-  double w0 = 0, w1 = 0;
-  {
-    const QPointF c[4] = {t.toWorld({0, 0}, sz), t.toWorld({sz.width(), 0}, sz), t.toWorld({0, sz.height()}, sz),
-                          t.toWorld({sz.width(), sz.height()}, sz)};
-    w0 = w1 = c[0].y();
-    for (const QPointF& q : c) {
       w0 = std::min(w0, q.y());
       w1 = std::max(w1, q.y());
     }
   }
-  // The GPU gets only the disks in view (and the ghosts' seam strips), re-culled when the frame or the
-  // view changes; an unchanged picture uploads nothing.
-  const std::array<double, 7> cullKey{t.cx, t.cz, t.scale, t.tilt, sz.width(), sz.height(), m_options.ghosts ? 1.0 : 0.0};
+  const double margin = 2.0 * m_frame->radius;
+  const std::vector<float> bedOffsets = visiblePeriodOffsets(v0, v1, -margin, L + margin, L, m_options.ghosts);
+  // Only the disks in view (and the ghosts' seam strips) are drawn, culled again when the frame or the view
+  // changes; an unchanged picture uploads nothing. Dots are drawn on the CPU into an image instead.
+  const qreal dprDraw = devicePixelRatioF();
+  const QSize pxDraw = (sz * dprDraw).toSize();
+  const std::array<double, 8> cullKey{t.cx, t.cz, t.scale, t.tilt, sz.width(), sz.height(),
+                                      m_options.ghosts ? 1.0 : 0.0, dots ? 1.0 : 0.0};
   if (m_cullDirty || cullKey != m_cullKey) {
     auto t0 = Clock::now();
     cullToView(m_instances.disks, v0, v1, w0, w1, L, m_options.ghosts, m_visible, m_ghostVisible);
+    if (dots) {
+      if (m_dots.size() != pxDraw) m_dots = QImage(pxDraw, QImage::Format_RGBA8888_Premultiplied);
+      m_dots.fill(QColor(bg.red(), bg.green(), bg.blue()));
+      // Plain mode: a sub-pixel disk drawn in full is all outline (the ring is at least a pixel wide).
+      const DotColour dc = m_style.mode == ColorMode::Plain ? DotColour::Line : DotColour::Fill;
+      for (const float off : bedOffsets)
+        if (off != 0.f) rasterizeDots(m_dots, m_bed, t, dprDraw, float(kGhostAlpha), off, dc);
+      rasterizeDots(m_dots, m_ghostVisible, t, dprDraw, float(kGhostAlpha), 0.f, dc);
+      rasterizeDots(m_dots, m_bed, t, dprDraw, 1.f, 0.f, dc);
+      rasterizeDots(m_dots, m_visible, t, dprDraw, 1.f, 0.f, dc);
+    }
     m_timings.instances += secondsSince(t0);
-    t0 = Clock::now();
-    m_renderer.upload(DiskRenderer::Mobile, m_visible);
-    m_renderer.upload(DiskRenderer::Ghost, m_ghostVisible);
-    m_timings.upload += secondsSince(t0);
+    if (!dots) {
+      t0 = Clock::now();
+      m_renderer.upload(DiskRenderer::Mobile, m_visible);
+      m_renderer.upload(DiskRenderer::Ghost, m_ghostVisible);
+      m_timings.upload += secondsSince(t0);
+    }
     m_cullKey = cullKey;
     m_cullDirty = false;
   }
-  const double margin = 2.0 * m_frame->radius;
-  for (const float off : visiblePeriodOffsets(v0, v1, -margin, L + margin, L, m_options.ghosts))
-    if (off != 0.f) m_renderer.draw(DiskRenderer::Bed, clip, mpp, off, float(kGhostAlpha), bedDetail);
-  m_renderer.draw(DiskRenderer::Ghost, clip, mpp, 0.f, float(kGhostAlpha), detail);
-  m_renderer.draw(DiskRenderer::Bed, clip, mpp, 0.f, 1.f, bedDetail);
-  if (!qEnvironmentVariableIsSet("CHUTE_PROBE_NO_MOBILE")) m_renderer.draw(DiskRenderer::Mobile, clip, mpp, 0.f, 1.f, detail);
+  if (dots) {
+    // One opaque image for the whole view (the picture is a few pixels per disk; see rasterizeDots).
+    const auto t0 = Clock::now();
+    QPainter dp(this);
+    dp.drawImage(QRectF(QPointF(0, 0), sz), m_dots);
+    dp.end();
+    m_timings.upload += secondsSince(t0);
+  } else {
+    const DiskDetail bedDetail = DiskDetail::NoSticks;
+    for (const float off : bedOffsets)
+      if (off != 0.f) m_renderer.draw(DiskRenderer::Bed, clip, mpp, off, float(kGhostAlpha), bedDetail);
+    m_renderer.draw(DiskRenderer::Ghost, clip, mpp, 0.f, float(kGhostAlpha), detail);
+    m_renderer.draw(DiskRenderer::Bed, clip, mpp, 0.f, 1.f, bedDetail);
+    m_renderer.draw(DiskRenderer::Mobile, clip, mpp, 0.f, 1.f, detail);
+  }
   gl->glDisable(GL_BLEND);
 
   // Seams in GL, exact for every frame.
@@ -236,6 +258,7 @@ void ViewportWidget::paintGL() {
     QColor c = m_options.foreground;
     c.setAlphaF(0.45f);
     gl->glEnable(GL_BLEND);
+    gl->glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     m_renderer.drawLines({0.f, z0, 0.f, z1, L, z0, L, z1}, clip, c);
     gl->glDisable(GL_BLEND);
   }

@@ -121,7 +121,8 @@ private:
   DiskDetail m_lastDetail = DiskDetail::Full;
   Timings m_timings;
   std::vector<DiskInstance> m_visible, m_ghostVisible;  // what was uploaded: the disks in view (cullToView)
-  std::array<double, 7> m_cullKey{};                    // the view they were culled for
+  std::array<double, 8> m_cullKey{};                    // the view they were culled for
+  QImage m_dots;                                        // the "dots" level of detail, drawn on the CPU
   bool m_cullDirty = true;
   bool m_finishEachFrame = false;
 };

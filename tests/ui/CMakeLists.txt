@@ -15,6 +15,7 @@ function(gran_ui_test name)
 endfunction()
 
 gran_ui_test(frame_to_instances_test)
+gran_ui_test(level_of_detail_test)
 gran_ui_test(sim_controller_test)
 gran_ui_test(snapshot_export_test)
 gran_ui_test(main_window_test NEEDS_GL)

@@ -164,6 +164,44 @@ private slots:
     QVERIFY2(w.bannerText().contains("blow-up"), qPrintable(w.bannerText()));
     QVERIFY(!c->isRunning());
   }
+
+  // The view uploads instances only when something changed, and the level of detail follows the zoom.
+  void uploadsOnlyOnChangeAndLevelOfDetail() {
+    AppOptions o;
+    o.preset = "smoke";
+    o.paused = true;
+    MainWindow w(o);
+    w.resize(1200, 800);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    SimController* c = w.controller();
+    ViewportWidget* v = w.viewport();
+    QTRY_VERIFY_WITH_TIMEOUT(v->shownFrame() && v->mobileUploads() > 0, 30000);
+    QTest::qWait(300);  // let the first frames settle
+    const int mobile0 = v->mobileUploads(), bed0 = v->bedUploads();
+    for (int i = 0; i < 5; ++i) {  // repaints of an unchanged picture (paused, same view) upload nothing
+      v->update();
+      QTest::qWait(40);
+    }
+    QCOMPARE(v->mobileUploads(), mobile0);
+    QCOMPARE(v->bedUploads(), bed0);
+    // One step: the disks are uploaded again, the unchanged bed is not.
+    const std::int64_t s0 = v->shownFrame()->step;
+    c->stepN(1);
+    QTRY_VERIFY_WITH_TIMEOUT(v->shownFrame()->step == s0 + 1, 20000);
+    QTRY_VERIFY_WITH_TIMEOUT(v->mobileUploads() > mobile0, 5000);
+    QCOMPARE(v->bedUploads(), bed0);
+
+    // 60 disks fill the view: full detail. Zoomed far out they become dots, unless full detail is chosen.
+    v->fitToView();
+    QTRY_COMPARE(v->lastDetail(), DiskDetail::Full);
+    for (int i = 0; i < 30; ++i) v->zoomOut();  // 0.8^30: a disk of ~100 px becomes a tenth of a pixel
+    QTRY_COMPARE(v->lastDetail(), DiskDetail::Dots);
+    v->setDetailMode(DetailMode::Full);
+    QTRY_COMPARE(v->lastDetail(), DiskDetail::Full);
+    v->setDetailMode(DetailMode::Automatic);
+    QTRY_COMPARE(v->lastDetail(), DiskDetail::Dots);
+  }
 };
 
 QTEST_MAIN(MainWindowTest)

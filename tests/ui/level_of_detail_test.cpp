@@ -1,0 +1,171 @@
+// SPDX-License-Identifier: MIT
+// The pure parts of drawing at scale (no GL): level-of-detail thresholds, the period copies in view, culling
+// to the view with ghost strips, the overlay's painted strips, and the frame pacing of the sim thread.
+#include <QImage>
+#include <QPainter>
+#include <QTest>
+
+#include <algorithm>
+#include <cmath>
+#include <chrono>
+
+#include "ui/frame_pacing.hpp"
+#include "ui/level_of_detail.hpp"
+
+using namespace ui;
+using namespace std::chrono_literals;
+
+namespace {
+
+DiskInstance disk(float x, float z, float r = 1.f) {
+  DiskInstance d{};
+  d.x = x;
+  d.z = z;
+  d.r = r;
+  return d;
+}
+
+bool hasX(const std::vector<DiskInstance>& v, float x) {
+  return std::any_of(v.begin(), v.end(), [x](const DiskInstance& d) { return d.x == x; });
+}
+
+}  // namespace
+
+class LevelOfDetailTest : public QObject {
+  Q_OBJECT
+private slots:
+  void detailFollowsTheRadiusOnScreen() {
+    QCOMPARE(diskDetail(DetailMode::Automatic, 20.0), DiskDetail::Full);
+    QCOMPARE(diskDetail(DetailMode::Automatic, kSticksFromPixels), DiskDetail::Full);
+    QCOMPARE(diskDetail(DetailMode::Automatic, 0.99 * kSticksFromPixels), DiskDetail::NoSticks);
+    QCOMPARE(diskDetail(DetailMode::Automatic, kDiskFromPixels), DiskDetail::NoSticks);
+    QCOMPARE(diskDetail(DetailMode::Automatic, 0.99 * kDiskFromPixels), DiskDetail::Dots);
+    QCOMPARE(diskDetail(DetailMode::Automatic, 0.1), DiskDetail::Dots);
+    // Full detail never drops anything, however small the disks.
+    QCOMPARE(diskDetail(DetailMode::Full, 0.1), DiskDetail::Full);
+    QCOMPARE(diskDetail(DetailMode::Full, 2.0), DiskDetail::Full);
+  }
+
+  void periodCopiesInView() {
+    // Scene x range [0, 10], period 10.
+    auto offs = visiblePeriodOffsets(-1, 11, 0, 10, 10, true);  // whole period plus margins: both ghosts
+    QCOMPARE(int(offs.size()), 3);
+    QCOMPARE(offs.back(), 0.f);  // the period itself last (drawn on top)
+    offs = visiblePeriodOffsets(2, 8, 0, 10, 10, true);  // zoomed in: no ghost reaches into the view
+    QCOMPARE(int(offs.size()), 1);
+    offs = visiblePeriodOffsets(8, 12, 0, 10, 10, true);  // at the right seam: only the +L copy
+    QCOMPARE(int(offs.size()), 2);
+    QCOMPARE(offs.front(), 10.f);
+    offs = visiblePeriodOffsets(-1, 11, 0, 10, 10, false);  // ghosts off
+    QCOMPARE(int(offs.size()), 1);
+  }
+
+  void cullingKeepsWhatCanBeSeen() {
+    const float L = 100;
+    // In view: x in [40, 60] (plus radius), z in [0, 10].
+    const std::vector<DiskInstance> all = {disk(50, 5), disk(10, 5), disk(61, 5), disk(62, 5), disk(50, 20),
+                                           disk(50, 11)};
+    std::vector<DiskInstance> main, ghost;
+    const std::size_t kept = cullToView(all, 40, 60, 0, 10, L, true, main, ghost);
+    QCOMPARE(int(main.size()), 3);
+    QVERIFY(hasX(main, 50));      // centre in view
+    QVERIFY(hasX(main, 61));      // centre outside, but its circle reaches in
+    QVERIFY(!hasX(main, 62));     // entirely outside
+    QVERIFY(!hasX(main, 10));
+    QCOMPARE(int(ghost.size()), 0);  // zoomed in, far from the seams
+    QCOMPARE(kept, main.size());
+
+    // Whole period plus a margin: every disk once, and only the seam strips as ghosts (shifted by +-L).
+    const std::vector<DiskInstance> row = {disk(0.5f, 0), disk(50, 0), disk(99.5f, 0)};
+    cullToView(row, -5, 105, -10, 10, L, true, main, ghost);
+    QCOMPARE(int(main.size()), 3);
+    QCOMPARE(int(ghost.size()), 2);
+    QVERIFY(hasX(ghost, 100.5f));  // the disk at 0.5 seen again right of the seam at L
+    QVERIFY(hasX(ghost, -0.5f));   // the disk at 99.5 seen again left of the seam at 0
+    QVERIFY(!hasX(ghost, 150.f) && !hasX(ghost, -50.f));
+    cullToView(row, -5, 105, -10, 10, L, false, main, ghost);  // ghosts off
+    QCOMPARE(int(ghost.size()), 0);
+  }
+
+  void dotsLandWhereTheDisksAre() {
+    QImage img(100, 60, QImage::Format_RGBA8888_Premultiplied);
+    img.fill(Qt::white);
+    ViewTransform t;
+    t.cx = 0;
+    t.cz = 0;
+    t.scale = 10;  // 10 px per metre: a disk of radius 0.1 m is 1 px in radius (2x2 square, cover pi/4)
+    DiskInstance d = disk(0, 0, 0.04f);  // radius 0.4 px: one pixel, coverage 0.5
+    d.fill = rgba(0, 0, 0);
+    d.line = rgba(255, 0, 0);
+    DiskInstance far = disk(100, 0, 0.04f);  // off the image
+    far.fill = rgba(0, 0, 0);
+    QCOMPARE(int(rasterizeDots(img, {d, far}, t, 1.0, 1.f)), 1);
+    const QColor c = img.pixelColor(50, 30);
+    QVERIFY2(std::abs(c.red() - 128) <= 3, qPrintable(QString::number(c.red())));  // half covered: mid grey
+    QCOMPARE(img.pixelColor(52, 30), QColor(Qt::white));  // neighbours untouched
+    QCOMPARE(img.pixelColor(50, 32), QColor(Qt::white));
+    // z up on screen: a disk at z = +1 m lands 10 px above the centre; offsetX shifts by periods.
+    QImage img2(100, 60, QImage::Format_RGBA8888_Premultiplied);
+    img2.fill(Qt::white);
+    DiskInstance up = disk(-2, 1, 0.2f);  // radius 2 px: a 4x4 square, covered pi/4 (the disk's share of it)
+    up.fill = rgba(0, 0, 0);
+    up.line = rgba(255, 0, 0);
+    rasterizeDots(img2, {up}, t, 1.0, 1.f, 2.f, DotColour::Line);  // -2 m + 2 m -> the centre column
+    const QColor r = img2.pixelColor(50, 20);  // the outline colour at coverage pi/4 over white
+    QCOMPARE(r.red(), 255);
+    QVERIFY2(std::abs(r.green() - int(255 * (1 - M_PI / 4))) <= 3, qPrintable(QString::number(r.green())));
+    QCOMPARE(img2.pixelColor(50, 30), QColor(Qt::white));
+    // Opacity blends: a faded ghost is lighter.
+    QImage img3(100, 60, QImage::Format_RGBA8888_Premultiplied);
+    img3.fill(Qt::white);
+    rasterizeDots(img3, {up}, t, 1.0, 0.25f, 2.f, DotColour::Fill);
+    const QColor g = img3.pixelColor(50, 20);
+    QVERIFY2(std::abs(g.red() - int(255 * (1 - 0.25 * M_PI / 4))) <= 3, qPrintable(QString::number(g.red())));
+    // Wrong image format: nothing drawn (never writes through a mismatched layout).
+    QImage argb(10, 10, QImage::Format_ARGB32);
+    QCOMPARE(int(rasterizeDots(argb, {d}, t, 1.0, 1.f)), 0);
+  }
+
+  void overlayStrips() {
+    QImage img(200, 100, QImage::Format_RGBA8888_Premultiplied);
+    img.fill(Qt::transparent);
+    QVERIFY(opaqueRowBands(img).empty());
+    {
+      QPainter p(&img);
+      p.fillRect(QRect(10, 5, 20, 10), Qt::black);   // rows 5..14
+      p.fillRect(QRect(150, 18, 5, 2), Qt::black);   // rows 18..19: closer than the gap, merged
+      p.fillRect(QRect(0, 90, 200, 3), Qt::black);   // rows 90..92
+    }
+    const auto bands = opaqueRowBands(img, 8);
+    QCOMPARE(int(bands.size()), 2);
+    QCOMPARE(bands[0].first, 5);
+    QCOMPARE(bands[0].second, 20);
+    QCOMPARE(bands[1].first, 90);
+    QCOMPARE(bands[1].second, 93);
+    QCOMPARE(int(opaqueRowBands(img, 1).size()), 3);  // no merging
+  }
+
+  void framePacing() {
+    const FramePacing p;
+    // Nothing new: never.
+    QVERIFY(!p.shouldPublish(false, false, true, 1s));
+    QVERIFY(!p.shouldPublish(false, true, true, 1s));
+    // Paused: every change at once.
+    QVERIFY(p.shouldPublish(true, true, false, 0ms));
+    // Running: not faster than ~60/s, and only once the display took the last frame ...
+    QVERIFY(!p.shouldPublish(true, false, true, 5ms));
+    QVERIFY(p.shouldPublish(true, false, true, 20ms));
+    QVERIFY(!p.shouldPublish(true, false, false, 20ms));
+    QVERIFY(!p.shouldPublish(true, false, false, 200ms));
+    // ... unless nobody has taken one for a while (hidden view): plots and status keep moving.
+    QVERIFY(p.shouldPublish(true, false, false, 300ms));
+    // Diagnostics are reused only while running, without a command, and while fresh.
+    QVERIFY(p.reuseDiagnostics(false, false, 100ms));
+    QVERIFY(!p.reuseDiagnostics(false, false, 300ms));
+    QVERIFY(!p.reuseDiagnostics(true, false, 100ms));
+    QVERIFY(!p.reuseDiagnostics(false, true, 100ms));
+  }
+};
+
+QTEST_GUILESS_MAIN(LevelOfDetailTest)
+#include "level_of_detail_test.moc"
