@@ -8,16 +8,13 @@ namespace ui {
 bool DiskRenderer::initialize() {
   initializeOpenGLFunctions();
   m_disk = std::make_unique<QOpenGLShaderProgram>();
-  m_dot = std::make_unique<QOpenGLShaderProgram>();
   m_line = std::make_unique<QOpenGLShaderProgram>();
   bool ok = m_disk->addShaderFromSourceFile(QOpenGLShader::Vertex, ":/chute/shaders/disk.vert") &&
             m_disk->addShaderFromSourceFile(QOpenGLShader::Fragment, ":/chute/shaders/disk.frag") && m_disk->link();
-  ok = ok && m_dot->addShaderFromSourceFile(QOpenGLShader::Vertex, ":/chute/shaders/dot.vert") &&
-       m_dot->addShaderFromSourceFile(QOpenGLShader::Fragment, ":/chute/shaders/dot.frag") && m_dot->link();
   ok = ok && m_line->addShaderFromSourceFile(QOpenGLShader::Vertex, ":/chute/shaders/line.vert") &&
        m_line->addShaderFromSourceFile(QOpenGLShader::Fragment, ":/chute/shaders/line.frag") && m_line->link();
   if (!ok) {
-    m_log = m_disk->log() + m_dot->log() + m_line->log();
+    m_log = m_disk->log() + m_line->log();
     return false;
   }
   static const float quad[] = {-1, -1, 1, -1, -1, 1, 1, 1};  // triangle strip
@@ -28,10 +25,10 @@ bool DiskRenderer::initialize() {
     m_inst[l].create();
     m_inst[l].setUsagePattern(QOpenGLBuffer::StreamDraw);
     const auto stride = GLsizei(sizeof(DiskInstance));
-    auto attr = [&](GLuint loc, GLint n, GLenum type, GLboolean norm, std::size_t off, GLuint divisor) {
+    auto attr = [&](GLuint loc, GLint n, GLenum type, GLboolean norm, std::size_t off) {
       glEnableVertexAttribArray(loc);
       glVertexAttribPointer(loc, n, type, norm, stride, reinterpret_cast<const void*>(off));
-      glVertexAttribDivisor(loc, divisor);
+      glVertexAttribDivisor(loc, 1);
     };
     m_vao[l].create();
     m_vao[l].bind();
@@ -39,20 +36,12 @@ bool DiskRenderer::initialize() {
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
     m_inst[l].bind();
-    attr(1, 3, GL_FLOAT, GL_FALSE, offsetof(DiskInstance, x), 1);
-    attr(2, 2, GL_FLOAT, GL_FALSE, offsetof(DiskInstance, sx), 1);
-    attr(3, 1, GL_FLOAT, GL_FALSE, offsetof(DiskInstance, outline), 1);
-    attr(4, 4, GL_UNSIGNED_BYTE, GL_TRUE, offsetof(DiskInstance, fill), 1);
-    attr(5, 4, GL_UNSIGNED_BYTE, GL_TRUE, offsetof(DiskInstance, line), 1);
+    attr(1, 3, GL_FLOAT, GL_FALSE, offsetof(DiskInstance, x));
+    attr(2, 2, GL_FLOAT, GL_FALSE, offsetof(DiskInstance, sx));
+    attr(3, 1, GL_FLOAT, GL_FALSE, offsetof(DiskInstance, outline));
+    attr(4, 4, GL_UNSIGNED_BYTE, GL_TRUE, offsetof(DiskInstance, fill));
+    attr(5, 4, GL_UNSIGNED_BYTE, GL_TRUE, offsetof(DiskInstance, line));
     m_vao[l].release();
-    // Points: a plain (non-instanced) draw, one vertex per disk. llvmpipe runs its vertex pipeline once per
-    // instance, so a 1-vertex instance per disk costs several times more than one batch of N vertices.
-    m_pointVao[l].create();
-    m_pointVao[l].bind();
-    m_inst[l].bind();
-    attr(1, 3, GL_FLOAT, GL_FALSE, offsetof(DiskInstance, x), 0);
-    attr(4, 4, GL_UNSIGNED_BYTE, GL_TRUE, offsetof(DiskInstance, fill), 0);
-    m_pointVao[l].release();
   }
   m_lineVao.create();
   m_lineVao.bind();
@@ -70,7 +59,6 @@ void DiskRenderer::release() {
   if (!m_ready) return;
   for (int l = 0; l < kLayers; ++l) {
     m_vao[l].destroy();
-    m_pointVao[l].destroy();
     m_inst[l].destroy();
     m_count[l] = 0;
     m_capacity[l] = 0;
@@ -80,7 +68,6 @@ void DiskRenderer::release() {
   m_lines.destroy();
   m_quad.destroy();
   m_disk.reset();
-  m_dot.reset();
   m_line.reset();
   m_ready = false;
 }
@@ -103,20 +90,6 @@ void DiskRenderer::upload(Layer layer, const std::vector<DiskInstance>& disks) {
 void DiskRenderer::draw(Layer layer, const QMatrix4x4& clip, float metresPerPixel, float offsetX, float opacity,
                         DiskDetail detail) {
   if (!m_ready || m_count[layer] == 0) return;
-  if (detail == DiskDetail::Dots) {
-    glEnable(GL_PROGRAM_POINT_SIZE);
-    m_dot->bind();
-    m_dot->setUniformValue("u_clip", clip);
-    m_dot->setUniformValue("u_offsetX", offsetX);
-    m_dot->setUniformValue("u_pixel", metresPerPixel);
-    m_dot->setUniformValue("u_opacity", opacity);
-    m_pointVao[layer].bind();
-    glDrawArrays(GL_POINTS, 0, GLsizei(m_count[layer]));
-    m_pointVao[layer].release();
-    m_dot->release();
-    glDisable(GL_PROGRAM_POINT_SIZE);
-    return;
-  }
   m_disk->bind();
   m_disk->setUniformValue("u_sticks", detail == DiskDetail::Full ? 1.f : 0.f);
   m_disk->setUniformValue("u_clip", clip);

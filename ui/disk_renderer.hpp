@@ -32,7 +32,7 @@ public:
   /// then glBufferSubData), so a frame still being rasterised from the old contents never stalls the upload.
   void upload(Layer layer, const std::vector<DiskInstance>& disks);
   /// Draws a layer; offsetX shifts it by whole periods (ghost copies), opacity fades them. detail: full
-  /// disks, disks without sticks, or one point per disk (level_of_detail.hpp).
+  /// disks, or disks without sticks (level_of_detail.hpp; the view draws the "dots" level on the CPU).
   void draw(Layer layer, const QMatrix4x4& clip, float metresPerPixel, float offsetX, float opacity,
             DiskDetail detail = DiskDetail::Full);
   /// Draws line segments (pairs of world points) in one colour.
@@ -44,12 +44,11 @@ public:
 private:
   bool m_ready = false;
   QString m_log;
-  std::unique_ptr<QOpenGLShaderProgram> m_disk, m_dot, m_line;
+  std::unique_ptr<QOpenGLShaderProgram> m_disk, m_line;
   QOpenGLBuffer m_quad{QOpenGLBuffer::VertexBuffer};
   QOpenGLBuffer m_inst[kLayers] = {QOpenGLBuffer(QOpenGLBuffer::VertexBuffer), QOpenGLBuffer(QOpenGLBuffer::VertexBuffer),
                                    QOpenGLBuffer(QOpenGLBuffer::VertexBuffer)};
-  QOpenGLVertexArrayObject m_vao[kLayers];       // instanced quads: one instance per disk
-  QOpenGLVertexArrayObject m_pointVao[kLayers];  // the same buffer read per vertex: one point per disk
+  QOpenGLVertexArrayObject m_vao[kLayers];  // instanced quads: one instance per disk
   QOpenGLBuffer m_lines{QOpenGLBuffer::VertexBuffer};
   QOpenGLVertexArrayObject m_lineVao;
   std::size_t m_count[kLayers] = {0, 0, 0};

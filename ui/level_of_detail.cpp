@@ -87,8 +87,12 @@ std::size_t rasterizeDots(QImage& img, const std::vector<DiskInstance>& disks, c
       sb = int(blue(c)) * a;
       sa = 255 * a;
     }
-    const int x0 = int(std::floor(px - 0.5f * float(side) + 0.5f)), y0 = int(std::floor(pz - 0.5f * float(side) + 0.5f));
-    if (x0 + side <= 0 || y0 + side <= 0 || x0 >= w || y0 >= h) continue;
+    // Top-left corner of the square; off-image disks are rejected before any float -> int conversion
+    // (also NaN), and floor() of a value above -side is a shifted truncation (no libm call per disk).
+    const float fx = px - 0.5f * float(side) + 0.5f, fz = pz - 0.5f * float(side) + 0.5f;
+    if (!(fx > -float(side) && fx < float(w) && fz > -float(side) && fz < float(h))) continue;
+    const int x0 = int(fx + float(side + 1)) - (side + 1), y0 = int(fz + float(side + 1)) - (side + 1);
+    if (x0 + side <= 0 || y0 + side <= 0) continue;
     ++drawn;
     const int xa = std::max(0, x0), xb = std::min(w, x0 + side), ya = std::max(0, y0), yb = std::min(h, y0 + side);
     for (int y = ya; y < yb; ++y) {
