@@ -4,6 +4,8 @@
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
+#include <QOpenGLWindow>
+#include <QVBoxLayout>
 #include <QPainter>
 #include <QSurfaceFormat>
 #include <QWheelEvent>
@@ -23,13 +25,41 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
+class ViewportWidget::Surface : public QOpenGLWindow {
+public:
+  explicit Surface(ViewportWidget* v) : QOpenGLWindow(QOpenGLWindow::NoPartialUpdate), m_v(v) {
+    // Keyboard focus stays with the widgets, so the main window's shortcuts keep working over the view.
+    setFlag(Qt::WindowDoesNotAcceptFocus);
+  }
+
+protected:
+  void initializeGL() override { m_v->initializeGL(); }
+  void resizeGL(int w, int h) override { m_v->resizeGL(w, h); }
+  void paintGL() override { m_v->paintGL(); }
+  void mousePressEvent(QMouseEvent* e) override { m_v->mousePressEvent(e); }
+  void mouseMoveEvent(QMouseEvent* e) override { m_v->mouseMoveEvent(e); }
+  void mouseReleaseEvent(QMouseEvent* e) override { m_v->mouseReleaseEvent(e); }
+  void mouseDoubleClickEvent(QMouseEvent* e) override { m_v->mouseDoubleClickEvent(e); }
+  void wheelEvent(QWheelEvent* e) override { m_v->wheelEvent(e); }
+
+private:
+  ViewportWidget* m_v;
+};
+
 ViewportWidget::ViewportWidget(SimController* controller, QWidget* parent)
-    : QOpenGLWidget(parent), m_controller(controller) {
-  QSurfaceFormat fmt = format();
+    : QWidget(parent), m_controller(controller) {
+  m_surface = new Surface(this);
+  QSurfaceFormat fmt = m_surface->format();
   fmt.setVersion(3, 3);
   fmt.setProfile(QSurfaceFormat::CoreProfile);
   fmt.setSamples(0);  // edges are antialiased in the fragment shader
-  setFormat(fmt);
+  m_surface->setFormat(fmt);
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  QWidget* container = QWidget::createWindowContainer(m_surface, this);
+  container->setFocusPolicy(Qt::NoFocus);
+  container->setToolTip("Drag to pan, wheel to zoom, double-click to fit");
+  layout->addWidget(container);
   setMinimumSize(320, 200);
   setFocusPolicy(Qt::StrongFocus);
   setAccessibleName("Chute view");
@@ -43,10 +73,25 @@ ViewportWidget::ViewportWidget(SimController* controller, QWidget* parent)
 ViewportWidget::~ViewportWidget() { cleanup(); }
 
 void ViewportWidget::cleanup() {
-  if (!m_renderer.isInitialized() || !context()) return;
-  makeCurrent();
+  if (!m_renderer.isInitialized() || !m_surface->context()) return;
+  m_surface->makeCurrent();
   m_renderer.release();
-  doneCurrent();
+  m_surface->doneCurrent();
+}
+
+void ViewportWidget::update() {
+  m_surface->update();
+  QWidget::update();
+}
+
+QImage ViewportWidget::grabFramebuffer() {
+  if (!m_surface->isValid()) return {};
+  // After a swap the back buffer's contents are undefined: draw the current picture once more, read it.
+  m_surface->makeCurrent();
+  paintGL();
+  QImage img = m_surface->grabFramebuffer();
+  m_surface->doneCurrent();
+  return img;
 }
 
 void ViewportWidget::setViewStyle(const ViewStyle& s) {
@@ -113,7 +158,8 @@ void ViewportWidget::poll() {
 }
 
 void ViewportWidget::initializeGL() {
-  connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &ViewportWidget::cleanup, Qt::UniqueConnection);
+  connect(m_surface->context(), &QOpenGLContext::aboutToBeDestroyed, this, &ViewportWidget::cleanup,
+          Qt::UniqueConnection);
   m_glFailed = !m_renderer.initialize();
   if (m_glFailed) qWarning("chute: GL shaders failed, drawing with QPainter: %s", qPrintable(m_renderer.log()));
   m_uploadedSerial = 0;
@@ -165,7 +211,7 @@ void ViewportWidget::paintGL() {
         ip.drawText(QRectF(QPointF(0, 0), sz), Qt::AlignCenter, "Building the simulation\xe2\x80\xa6");
       }
     }
-    QPainter p(this);
+    QPainter p(m_surface);
     p.drawImage(QPointF(0, 0), img);
     m_timings.paint += secondsSince(paintStart);
     return;
@@ -173,7 +219,7 @@ void ViewportWidget::paintGL() {
 
   const auto drawStart = Clock::now();
   const QColor bg = m_options.background;
-  QOpenGLFunctions* gl = context()->functions();
+  QOpenGLFunctions* gl = m_surface->context()->functions();
   gl->glClearColor(bg.redF(), bg.greenF(), bg.blueF(), 1.0f);
   gl->glClear(GL_COLOR_BUFFER_BIT);
   gl->glEnable(GL_BLEND);
@@ -236,7 +282,7 @@ void ViewportWidget::paintGL() {
   if (dots) {
     // One opaque image for the whole view (the picture is a few pixels per disk; see rasterizeDots).
     const auto t0 = Clock::now();
-    QPainter dp(this);
+    QPainter dp(m_surface);
     dp.drawImage(QRectF(QPointF(0, 0), sz), m_dots);
     dp.end();
     m_timings.upload += secondsSince(t0);
@@ -291,7 +337,7 @@ void ViewportWidget::paintGL() {
     m_overlayDirty = false;
     m_overlayClock.restart();
   }
-  QPainter p(this);
+  QPainter p(m_surface);
   // Only the strips with something on them: the rest of the image is transparent.
   for (const auto& [y0, y1] : m_overlayBands) {
     const QRect src(0, y0, m_overlay.width(), y1 - y0);
@@ -307,7 +353,7 @@ void ViewportWidget::mousePressEvent(QMouseEvent* e) {
   if (e->button() == Qt::LeftButton || e->button() == Qt::MiddleButton) {
     m_dragging = true;
     m_lastMouse = e->position().toPoint();
-    setCursor(Qt::ClosedHandCursor);
+    m_surface->setCursor(Qt::ClosedHandCursor);
   }
 }
 
@@ -323,7 +369,7 @@ void ViewportWidget::mouseMoveEvent(QMouseEvent* e) {
 
 void ViewportWidget::mouseReleaseEvent(QMouseEvent*) {
   m_dragging = false;
-  unsetCursor();
+  m_surface->unsetCursor();
 }
 
 void ViewportWidget::mouseDoubleClickEvent(QMouseEvent*) { fitToView(); }

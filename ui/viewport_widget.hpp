@@ -7,7 +7,7 @@
 
 #include <QElapsedTimer>
 #include <QImage>
-#include <QOpenGLWidget>
+#include <QWidget>
 #include <QTimer>
 
 #include <array>
@@ -24,7 +24,10 @@ namespace ui {
 
 class SimController;
 
-class ViewportWidget : public QOpenGLWidget {
+/// A QWidget holding the GL view as a QOpenGLWindow in a window container: only the view is presented on
+/// each frame. (A QOpenGLWidget makes Qt compose the whole main window through GL on every frame: 30 ms of
+/// CPU per frame at 1600x1000 in llvmpipe with nothing drawn, tests/bench/gl_composition_probe.)
+class ViewportWidget : public QWidget {
   Q_OBJECT
 public:
   explicit ViewportWidget(SimController* controller, QWidget* parent = nullptr);
@@ -42,6 +45,10 @@ public:
   /// Frames with new content painted since start (benchmarks).
   int framesPainted() const { return m_framesPainted; }
   std::shared_ptr<const gran::Frame> shownFrame() const { return m_frame; }
+  /// Schedules a repaint of the GL view (hides QWidget::update()).
+  void update();
+  /// The view as drawn now (paints it once into the back buffer and reads it back).
+  QImage grabFramebuffer();
   /// False if the GL shaders could not be built (the view then falls back to QPainter).
   bool glReady() const { return m_renderer.isInitialized(); }
   DetailMode detailMode() const { return m_detailMode; }
@@ -75,9 +82,6 @@ signals:
   void frameShown();
 
 protected:
-  void initializeGL() override;
-  void paintGL() override;
-  void resizeGL(int w, int h) override;
   void mousePressEvent(QMouseEvent* e) override;
   void mouseMoveEvent(QMouseEvent* e) override;
   void mouseReleaseEvent(QMouseEvent* e) override;
@@ -85,12 +89,17 @@ protected:
   void wheelEvent(QWheelEvent* e) override;
 
 private:
+  class Surface;  // the QOpenGLWindow: forwards GL callbacks and mouse events here
+  void initializeGL();
+  void paintGL();
+  void resizeGL(int w, int h);
   void poll();
   void cleanup();
   void zoomBy(double f);
   double currentTilt() const;
 
   SimController* m_controller;
+  Surface* m_surface = nullptr;  // owned by its window container (a child widget)
   QTimer m_timer;
   DiskRenderer m_renderer;
   std::shared_ptr<const gran::Frame> m_frame;
