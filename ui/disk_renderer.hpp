@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // GL only: uploads instance buffers and draws them. One instanced draw call per buffer and period copy,
 // whatever the number of disks (no per-disk calls), so 100,000 disks stay fluid. Must be used with the
-// owning QOpenGLWidget's context current; release() frees everything (called on aboutToBeDestroyed).
+// owning GL window's context current; release() frees everything (called on aboutToBeDestroyed).
 #pragma once
 
 #include <QMatrix4x4>

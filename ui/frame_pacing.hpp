@@ -7,21 +7,26 @@
 #pragma once
 
 #include <chrono>
+#include <cstddef>
 
 namespace ui {
 
 struct FramePacing {
   using Duration = std::chrono::steady_clock::duration;
   Duration minPeriod = std::chrono::milliseconds(16);         ///< at most ~60 frames per second
+  Duration largeMinPeriod = std::chrono::milliseconds(33);    ///< at most ~30 frames per second for large N
+  std::size_t largeN = 20000;  ///< from this many disks a frame costs the simulation's core time: throttle
   Duration fallbackPeriod = std::chrono::milliseconds(250);   ///< publish even if nobody took the last one
   Duration diagnosticsPeriod = std::chrono::milliseconds(250); ///< energies() + stability() refresh
 
   /// dirty: the state changed since the last frame; idle: paused (every change is shown at once);
   /// consumed: the display took the last frame; sinceLast: time since the last frame was published.
-  bool shouldPublish(bool dirty, bool idle, bool consumed, Duration sinceLast) const {
+  /// n: mobile disks. At large N the display is throttled to ~30 frames/s: on a 2-core machine every frame
+  /// drawn is CPU taken from the simulation (docs/GUI.md, "Performance"), and 30 is plenty to follow a flow.
+  bool shouldPublish(bool dirty, bool idle, bool consumed, Duration sinceLast, std::size_t n = 0) const {
     if (!dirty) return false;
     if (idle) return true;
-    if (sinceLast < minPeriod) return false;
+    if (sinceLast < (n >= largeN ? largeMinPeriod : minPeriod)) return false;
     return consumed || sinceLast >= fallbackPeriod;
   }
   /// Whether a frame may copy the diagnostics of the previous one (computed sinceDiagnostics ago) instead

@@ -319,7 +319,8 @@ void SimController::run(std::stop_token st) {
     const auto t = Clock::now();
     const bool idle = !w.running && w.pendingSteps == 0;
     // While idle every change is published at once; while running when the display took the last frame.
-    if (kPacing.shouldPublish(w.dirty, idle, m_mailbox.consumed(), t - w.lastFrame)) {
+    if (kPacing.shouldPublish(w.dirty, idle, m_mailbox.consumed(), t - w.lastFrame,
+                              static_cast<std::size_t>(w.sim->mobileCount()))) {
       const double span = seconds(t - w.lastFrame);
       const std::int64_t steps = w.sim->stepCount() - w.stepsAtLastFrame;
       if (span > 0 && span < 1.0 && steps >= 0) w.stepsPerSecond = 0.8 * w.stepsPerSecond + 0.2 * steps / span;

@@ -84,6 +84,8 @@ void ViewportWidget::update() {
   QWidget::update();
 }
 
+QWindow* ViewportWidget::surfaceWindow() const { return m_surface; }
+
 QImage ViewportWidget::grabFramebuffer() {
   if (!m_surface->isValid()) return {};
   // After a swap the back buffer's contents are undefined: draw the current picture once more, read it.

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
-// The live view: pulls the latest frame from the controller on its own 60 Hz timer (never pushed by the
-// sim thread), re-uploads disks only when the frame serial changed and the bed only when bedVersion
-// changed, draws with DiskRenderer and paints the overlays with QPainter. Pan (drag), zoom (wheel, +/-),
+// The live view: takes the latest frame from the controller on its own 60 Hz timer (never pushed by the
+// sim thread), culls the disks to the view and uploads them only when the frame or the view changed (the
+// bed only when bedVersion changed), draws with DiskRenderer (or, for sub-pixel disks, as CPU dots) and
+// paints the overlays with QPainter. Pan (drag), zoom (wheel, +/-),
 // fit (double-click, F). All sizes honour devicePixelRatio.
 #pragma once
 
@@ -49,6 +50,8 @@ public:
   void update();
   /// The view as drawn now (paints it once into the back buffer and reads it back).
   QImage grabFramebuffer();
+  /// The GL window that receives the mouse (tests drive it with QTest).
+  QWindow* surfaceWindow() const;
   /// False if the GL shaders could not be built (the view then falls back to QPainter).
   bool glReady() const { return m_renderer.isInitialized(); }
   DetailMode detailMode() const { return m_detailMode; }

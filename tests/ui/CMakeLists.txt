@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
 # Qt Test executables. Tests without GL run on the offscreen platform; the end-to-end test needs a real
-# display (QOpenGLWidget does not work on Qt 6.4's offscreen platform): CI runs ctest under xvfb-run.
+# display (GL windows do not work on Qt 6.4's offscreen platform): CI runs ctest under xvfb-run.
 function(gran_ui_test name)
   cmake_parse_arguments(T "NEEDS_GL" "" "" ${ARGN})
   add_executable(${name} ${name}.cpp)

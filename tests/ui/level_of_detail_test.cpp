@@ -157,6 +157,11 @@ private slots:
     QVERIFY(p.shouldPublish(true, false, true, 20ms));
     QVERIFY(!p.shouldPublish(true, false, false, 20ms));
     QVERIFY(!p.shouldPublish(true, false, false, 200ms));
+    // Large N: at most ~30 a second (the display's CPU is taken from the simulation on small machines).
+    QVERIFY(p.shouldPublish(true, false, true, 20ms, p.largeN - 1));
+    QVERIFY(!p.shouldPublish(true, false, true, 20ms, p.largeN));
+    QVERIFY(p.shouldPublish(true, false, true, 35ms, p.largeN));
+    QVERIFY(p.shouldPublish(true, true, false, 0ms, p.largeN));  // paused: still at once
     // ... unless nobody has taken one for a while (hidden view): plots and status keep moving.
     QVERIFY(p.shouldPublish(true, false, false, 300ms));
     // Diagnostics are reused only while running, without a command, and while fresh.

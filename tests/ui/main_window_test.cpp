@@ -6,6 +6,7 @@
 #include <QSlider>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QWindow>
 
 #include <cmath>
 
@@ -201,6 +202,19 @@ private slots:
     QTRY_COMPARE(v->lastDetail(), DiskDetail::Full);
     v->setDetailMode(DetailMode::Automatic);
     QTRY_COMPARE(v->lastDetail(), DiskDetail::Dots);
+
+    // The mouse reaches the view through its GL window: a drag pans, the wheel zooms, a double-click fits.
+    v->fitToView();
+    QWindow* gl = v->surfaceWindow();
+    QVERIFY(gl);
+    const ViewTransform before = v->transform();
+    const QPoint a(gl->width() / 2, gl->height() / 2), b = a + QPoint(80, 0);
+    QTest::mousePress(gl, Qt::LeftButton, Qt::NoModifier, a);
+    QTest::mouseMove(gl, b);
+    QTest::mouseRelease(gl, Qt::LeftButton, Qt::NoModifier, b);
+    QTRY_VERIFY(std::abs(v->transform().cx - before.cx) > 1e-9);
+    QTest::mouseDClick(gl, Qt::LeftButton, Qt::NoModifier, a);
+    QTRY_VERIFY(std::abs(v->transform().cx - before.cx) < 1e-9 * std::max(1.0, std::abs(before.cx)));
   }
 };
 
