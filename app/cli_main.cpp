@@ -136,9 +136,11 @@ int main(int argc, char** argv) {
       spec.resumeFrom = resume;
       spec.scenarioName = "resumed from " + resume;
       if (angle || roughness || bed || n || radius || seed ||
-          ((dt || scheme || threads || binWidth || window) && app.count("--tile") == 0))
-        throw gran::ValidationError("--resume: parameter overrides cannot be applied to a checkpoint (with --tile, "
-                                    "--dt, --scheme, --threads, --bin-width and --window can)");
+          ((dt || scheme || binWidth || window) && app.count("--tile") == 0))
+        throw gran::ValidationError("--resume: a checkpoint continues with its own parameters; only --threads "
+                                    "applies to it (--dt, --scheme, --bin-width and --window apply together with "
+                                    "--tile, which starts a new scenario from the checkpoint's state)");
+      spec.resumeThreads = threads;
     } else {
       if (scenarioPath.empty() && presetName.empty()) presetName = "demo";
       gran::SimParams p = scenarioPath.empty() ? gran::preset(presetName) : gran::loadScenario(scenarioPath);

@@ -11,3 +11,5 @@ target_compile_definitions(gran_engine PUBLIC GRAN_VERSION="${PROJECT_VERSION}")
 set_target_properties(gran_engine PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # sqrt without the errno branch: the engine never reads errno after math functions (no change to any value).
 target_compile_options(gran_engine PRIVATE -fno-math-errno)
+# `#pragma omp simd` marks the loops that must vectorise (contact_slots.hpp); no OpenMP runtime is used.
+target_compile_options(gran_engine PRIVATE -fopenmp-simd)

@@ -89,6 +89,14 @@ void Simulation::Impl::rebuildNeighbours(bool fromReference) {
   for (int i = 0; i < n; ++i)
     std::sort(nbMobile.items.begin() + nbMobile.start[i], nbMobile.items.begin() + nbMobile.start[i + 1]);
   nbFixed.assign(static_cast<std::size_t>(n), fixedPairs);
+  // Owners per slot, for the force pass's loop over slots.
+  auto owners = [n](const detail::PairRows& rows, std::vector<std::uint32_t>& out) {
+    out.resize(rows.items.size());
+    for (int i = 0; i < n; ++i)
+      for (std::uint32_t k = rows.start[i]; k < rows.start[i + 1]; ++k) out[k] = static_cast<std::uint32_t>(i);
+  };
+  owners(nbMobile, mobileOwner);
+  owners(nbFixed, fixedOwner);
   // Incoming slots: for each partner j, the slots k of pairs (i, j) in ascending i (rows are visited in order).
   std::vector<std::pair<std::uint32_t, std::uint32_t>> incoming;
   incoming.reserve(nbMobile.items.size());

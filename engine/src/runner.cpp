@@ -40,6 +40,7 @@ RunOutcome runBatch(const RunSpec& spec, const std::function<void(const RunProgr
   if (!(spec.energyInterval > 0)) throw ValidationError("--energy-interval must be > 0 s");
 
   Simulation sim = spec.resumeFrom.empty() ? Simulation(spec.params) : loadCheckpoint(spec.resumeFrom);
+  if (!spec.resumeFrom.empty() && spec.resumeThreads) sim.setThreads(*spec.resumeThreads);
   const SimParams& p = sim.params();
   const double dt = p.dt;
   const std::int64_t start = sim.stepCount();

@@ -71,7 +71,12 @@ struct Simulation::Impl {
   std::vector<std::uint32_t> bigFixed;          // fixed disks too large for the grid (checked against all)
   detail::PairRows nbMobile, nbFixed;           // neighbour rows: mobile-mobile (j > i), mobile-fixed
   detail::PairRows nbIncoming;                  // per disk j: slots k of pairs (i < j, j), ascending i
-  std::vector<double> pairF;                    // per mobile pair slot: fx, fz on the owner i; torque on j
+  std::vector<std::uint32_t> mobileOwner;       // per slot of nbMobile: its row i
+  std::vector<std::uint32_t> fixedOwner;        // per slot of nbFixed: its row i
+  struct SlotArrays {                           // per slot: phase 1 of the force pass (contact_slots.hpp)
+    std::vector<double> fx, fz, ti, tj, xi, diss;
+  };
+  SlotArrays slotM, slotF;                      // mobile-mobile and mobile-fixed slots
   struct ForceSums {
     double maxXi = 0, diss = 0;
     int contacts = 0;

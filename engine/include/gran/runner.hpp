@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,7 @@ struct RunSpec {
   SimParams params;
   std::string scenarioName = "custom";  ///< preset name or scenario path, for provenance
   std::string resumeFrom;               ///< checkpoint to continue from (params then come from it)
+  std::optional<int> resumeThreads;     ///< thread count for a resumed run (results do not depend on it)
   std::int64_t steps = -1;              ///< steps to run; or
   double duration = -1;                 ///< simulated time to run [s]
   std::string outDir;                   ///< output folder (created)

@@ -1,0 +1,120 @@
+// SPDX-License-Identifier: MIT
+// Phase 1 of the force pass as a loop over pair slots, written so the compiler vectorises it (issue 5):
+// every listed pair (owner i, partner j) is one slot k; the loop loads both disks by index (gathers),
+// evaluates contact_law.hpp's law branch-free (a pair that does not touch computes garbage that a select
+// turns into zeros) and stores the slot's force, torques, overlap and dissipated power in separate arrays.
+// Phase 2 (forces.cpp) sums the slots per disk in a fixed order.
+//
+// The arithmetic is evaluateContact's, operation for operation, and -ffp-contract=off forbids fused
+// multiply-adds, so the vector and scalar builds give the same bits (IEEE sqrt and division are exact
+// roundings in both). forces_test.cpp checks the pass against evaluateContact.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+namespace gran::detail {
+
+/// Compile-time choices of the law (contact_law.hpp's ContactLaw flags) and of the partner kind.
+template <bool kLiteral, bool kContactLever, bool kClamp, bool kUniformMass, bool kFixedPartner>
+struct SlotConfig {
+  static constexpr bool literal = kLiteral, contactLever = kContactLever, clamp = kClamp,
+                        uniformMass = kUniformMass, fixedPartner = kFixedPartner;
+};
+
+/// What the slot loop reads. Partner arrays (jx, jz, jr) are the mobile arrays or the fixed disks'.
+struct SlotInput {
+  const std::uint32_t *owner, *partner;
+  const double *x, *z, *vx, *vz, *om, *rad, *invMass, *meffBed;
+  const double *jx, *jz, *jr;
+  double L, kN, gN, gS, mu, uniformMeff;
+};
+
+/// Per slot: force on the owner (fx, fz), torques on owner and partner, the overlap (-1 when the disks do
+/// not touch, so a zero overlap still counts as a contact) and the dissipated power.
+struct SlotOutput {
+  double *fx, *fz, *ti, *tj, *xi, *diss;  // tj unused for fixed partners
+};
+
+template <class C>
+[[gnu::always_inline]] inline void contactSlots(const SlotInput& in, const SlotOutput& out, std::size_t k0,
+                                                std::size_t k1) {
+  const std::uint32_t* __restrict own = in.owner;
+  const std::uint32_t* __restrict nb = in.partner;
+  const double* __restrict x = in.x;
+  const double* __restrict z = in.z;
+  const double* __restrict vx = in.vx;
+  const double* __restrict vz = in.vz;
+  const double* __restrict om = in.om;
+  const double* __restrict rad = in.rad;
+  const double* __restrict im = in.invMass;
+  const double* __restrict meffBed = in.meffBed;
+  const double* __restrict jx = in.jx;
+  const double* __restrict jz = in.jz;
+  const double* __restrict jr = in.jr;
+  double* __restrict ofx = out.fx;
+  double* __restrict ofz = out.fz;
+  double* __restrict oti = out.ti;
+  double* __restrict otj = out.tj;
+  double* __restrict oxi = out.xi;
+  double* __restrict odiss = out.diss;
+  const double L = in.L, hL = 0.5 * in.L, kN = in.kN, gN = in.gN, gS = in.gS, mu = in.mu;
+  const double uniformMeff = in.uniformMeff;
+#pragma omp simd
+  for (std::size_t k = k0; k < k1; ++k) {
+    const std::uint32_t i = own[k], j = nb[k];
+    // Minimum image: positions are within [0, L) up to one step's drift, so |dx| < 1.5 L and one shift is
+    // exact (cell_grid.hpp's minImage gives the same value there).
+    double dx = x[i] - jx[j];
+    dx = dx > hL ? dx - L : dx;
+    dx = dx < -hL ? dx + L : dx;
+    const double dz = z[i] - jz[j];
+    const double ri = rad[i], rj = jr[j];
+    const double rs = ri + rj;
+    const double d2 = dx * dx + dz * dz;
+    const bool touch = d2 < rs * rs;
+    const double d = std::sqrt(d2);
+    const double inv = 1.0 / d;
+    const double xiRaw = rs - d;
+    const double xi = touch ? xiRaw : 0.0;  // keeps sqrt(xi) finite in lanes that do not touch
+    const double nx = dx * inv, nz = dz * inv;
+    const double li = C::contactLever ? ri - 0.5 * xi : ri;
+    const double lj = C::contactLever ? rj - 0.5 * xi : rj;
+    double dvx, dvz, wj, meff;
+    if constexpr (C::fixedPartner) {
+      dvx = vx[i];
+      dvz = vz[i];
+      wj = 0.0;
+      meff = meffBed[i];
+    } else {
+      dvx = vx[i] - vx[j];
+      dvz = vz[i] - vz[j];
+      wj = om[j];
+      meff = C::uniformMass ? uniformMeff : 1.0 / (im[i] + im[j]);
+    }
+    const double wi = om[i];
+    const double vn = dvx * nx + dvz * nz;
+    const double vtLin = dvz * nx - dvx * nz;
+    const double vt = C::literal ? vtLin + (li * wi - lj * wj) : vtLin - (li * wi + lj * wj);
+    const double elastic = kN * xi * std::sqrt(xi);
+    double fn = elastic - gN * meff * vn;
+    if constexpr (C::clamp) fn = fn < 0.0 ? 0.0 : fn;  // std::max(fn, 0.0)
+    const double cap = mu * std::abs(fn);
+    double ft = -gS * meff * vt;
+    ft = ft < -cap ? -cap : (cap < ft ? cap : ft);  // std::clamp(ft, -cap, cap)
+    const double fx = fn * nx - ft * nz;
+    const double fz = fn * nz + ft * nx;
+    const double ti = C::literal ? li * ft : -li * ft;
+    const double tj = -lj * ft;
+    const double diss = -(fn - elastic) * vn - ft * vt;
+    ofx[k] = touch ? fx : 0.0;
+    ofz[k] = touch ? fz : 0.0;
+    oti[k] = touch ? ti : 0.0;
+    if constexpr (!C::fixedPartner) otj[k] = touch ? tj : 0.0;
+    oxi[k] = touch ? xiRaw : -1.0;
+    odiss[k] = touch ? diss : 0.0;
+  }
+}
+
+}  // namespace gran::detail
