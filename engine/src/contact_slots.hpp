@@ -16,6 +16,12 @@
 
 namespace gran::detail {
 
+/// Instruction sets the slot loop is compiled for (forces.cpp picks the best the CPU has).
+enum class Isa { Base, Avx2, Avx512 };
+Isa slotIsa();
+/// For tests: run the slot loop with `isa`; false (and no change) if the CPU lacks it.
+bool setSlotIsa(Isa isa);
+
 /// Compile-time choices of the law (contact_law.hpp's ContactLaw flags) and of the partner kind.
 template <bool kLiteral, bool kContactLever, bool kClamp, bool kUniformMass, bool kFixedPartner>
 struct SlotConfig {
@@ -65,10 +71,11 @@ template <class C>
   for (std::size_t k = k0; k < k1; ++k) {
     const std::uint32_t i = own[k], j = nb[k];
     // Minimum image: positions are within [0, L) up to one step's drift, so |dx| < 1.5 L and one shift is
-    // exact (cell_grid.hpp's minImage gives the same value there).
+    // exact (cell_grid.hpp's minImage gives the same value there). The shift is selected, then applied, so
+    // no arithmetic is conditional (if-conversion would otherwise need masked instructions).
     double dx = x[i] - jx[j];
-    dx = dx > hL ? dx - L : dx;
-    dx = dx < -hL ? dx + L : dx;
+    dx -= dx > hL ? L : 0.0;
+    dx += dx < -hL ? L : 0.0;
     const double dz = z[i] - jz[j];
     const double ri = rad[i], rj = jr[j];
     const double rs = ri + rj;

@@ -9,6 +9,7 @@
 // order. Threads only decide who computes a chunk, never the order of a sum, so one thread and many give
 // bit-identical states. Tests check the pass against contact_law.hpp's evaluateContact.
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 #include "contact_law.hpp"
@@ -47,7 +48,7 @@ __attribute__((target("avx512f,avx512vl,avx512dq,prefer-vector-width=512"))) voi
 }
 #endif
 
-enum class Isa { Base, Avx2, Avx512 };
+using detail::Isa;
 Isa detectIsa() {
 #ifdef GRAN_SLOT_DISPATCH
   __builtin_cpu_init();
@@ -57,13 +58,15 @@ Isa detectIsa() {
 #endif
   return Isa::Base;
 }
-const Isa kIsa = detectIsa();
+const Isa kBestIsa = detectIsa();
+std::atomic<Isa> gIsa{kBestIsa};
 
 template <class C>
 void slots(const SlotInput& in, const SlotOutput& out, std::size_t k0, std::size_t k1) {
 #ifdef GRAN_SLOT_DISPATCH
-  if (kIsa == Isa::Avx512) return slotsAvx512<C>(in, out, k0, k1);
-  if (kIsa == Isa::Avx2) return slotsAvx2<C>(in, out, k0, k1);
+  const Isa isa = gIsa.load(std::memory_order_relaxed);
+  if (isa == Isa::Avx512) return slotsAvx512<C>(in, out, k0, k1);
+  if (isa == Isa::Avx2) return slotsAvx2<C>(in, out, k0, k1);
 #endif
   slotsBase<C>(in, out, k0, k1);
 }
@@ -218,6 +221,15 @@ void forcePass(Simulation::Impl& m) {
 }
 
 }  // namespace
+
+namespace detail {
+Isa slotIsa() { return gIsa.load(); }
+bool setSlotIsa(Isa isa) {
+  if (static_cast<int>(isa) > static_cast<int>(kBestIsa)) return false;
+  gIsa.store(isa);
+  return true;
+}
+}  // namespace detail
 
 void Simulation::Impl::computeForces() {
   const bool lit = p.contact.rotation == RotationConvention::PaperLiteral;

@@ -6,9 +6,11 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "cell_grid.hpp"
 #include "contact_law.hpp"
+#include "contact_slots.hpp"
 #include "gran/simulation.hpp"
 #include "state.hpp"
 #include "test_helpers.hpp"
@@ -171,4 +173,37 @@ TEST(ForceKernel, PairForcesSumToZero) {
   ASSERT_GT(m.contacts, 40);
   EXPECT_NEAR(sx, 0, 1e-13 * scale * m.s.n);
   EXPECT_NEAR(sz, 0, 1e-13 * scale * m.s.n);
+}
+
+// The slot loop is compiled for the baseline, AVX2 and AVX-512 (forces.cpp) and the CPU picks one: all must
+// give the same bits (no FMA, exact sqrt and division), or results would depend on the machine. Every
+// option combination, unequal masses (the pile has a smaller and a larger disk), a fixed obstacle, wraps.
+TEST(ForceKernel, EveryInstructionSetGivesTheSameBits) {
+  const detail::Isa best = detail::slotIsa();
+  std::vector<detail::Isa> isas{detail::Isa::Base};
+  for (const auto isa : {detail::Isa::Avx2, detail::Isa::Avx512})
+    if (static_cast<int>(isa) <= static_cast<int>(best)) isas.push_back(isa);
+  if (isas.size() == 1) GTEST_SKIP() << "this CPU (or build) has only the baseline slot loop";
+  for (const bool literal : {false, true})
+    for (const bool lever : {false, true})
+      for (const bool clamp : {false, true}) {
+        SimParams p = densePile(7);
+        p.contact.rotation = literal ? RotationConvention::PaperLiteral : RotationConvention::Sum;
+        p.contact.leverArm = lever ? LeverArm::ContactPoint : LeverArm::Radius;
+        p.contact.clampNormal = clamp;
+        std::uint64_t reference = 0;
+        for (const auto isa : isas) {
+          ASSERT_TRUE(detail::setSlotIsa(isa));
+          Simulation sim(p);
+          const auto r = sim.step(1500);
+          ASSERT_TRUE(r.ok) << r.message;
+          ASSERT_GT(sim.contactCount(), 20);
+          if (isa == detail::Isa::Base)
+            reference = sim.stateHash();
+          else
+            EXPECT_EQ(sim.stateHash(), reference) << "isa " << static_cast<int>(isa) << " literal=" << literal
+                                                  << " lever=" << lever << " clamp=" << clamp;
+        }
+      }
+  detail::setSlotIsa(best);
 }
