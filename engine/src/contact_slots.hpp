@@ -10,6 +10,7 @@
 // roundings in both). forces_test.cpp checks the pass against evaluateContact.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -37,15 +38,22 @@ struct SlotInput {
   double L, kN, gN, gS, mu, uniformMeff;
 };
 
-/// Per slot: force on the owner (fx, fz), torques on owner and partner, the overlap (-1 when the disks do
-/// not touch, so a zero overlap still counts as a contact) and the dissipated power.
+/// Per slot: force on the owner (fx, fz), torques on owner and partner, and the dissipated power.
 struct SlotOutput {
-  double *fx, *fz, *ti, *tj, *xi, *diss;  // tj unused for fixed partners
+  double *fx, *fz, *ti, *tj, *diss;  // tj unused for fixed partners
+};
+
+/// The reductions of a slot range that do not depend on the order of summation: the largest overlap and
+/// the number of touching pairs (a max and an integer count are exact in any order, so any vector width
+/// gives the same result).
+struct SlotCounts {
+  double maxXi = 0;
+  int contacts = 0;
 };
 
 template <class C>
-[[gnu::always_inline]] inline void contactSlots(const SlotInput& in, const SlotOutput& out, std::size_t k0,
-                                                std::size_t k1) {
+[[gnu::always_inline]] inline SlotCounts contactSlots(const SlotInput& in, const SlotOutput& out, std::size_t k0,
+                                                      std::size_t k1) {
   const std::uint32_t* __restrict own = in.owner;
   const std::uint32_t* __restrict nb = in.partner;
   const double* __restrict x = in.x;
@@ -63,11 +71,12 @@ template <class C>
   double* __restrict ofz = out.fz;
   double* __restrict oti = out.ti;
   double* __restrict otj = out.tj;
-  double* __restrict oxi = out.xi;
   double* __restrict odiss = out.diss;
   const double L = in.L, hL = 0.5 * in.L, kN = in.kN, gN = in.gN, gS = in.gS, mu = in.mu;
   const double uniformMeff = in.uniformMeff;
-#pragma omp simd
+  double maxXi = 0.0;
+  int contacts = 0;
+#pragma omp simd reduction(max : maxXi) reduction(+ : contacts)
   for (std::size_t k = k0; k < k1; ++k) {
     const std::uint32_t i = own[k], j = nb[k];
     // Minimum image: positions are within [0, L) up to one step's drift, so |dx| < 1.5 L and one shift is
@@ -119,9 +128,26 @@ template <class C>
     ofz[k] = touch ? fz : 0.0;
     oti[k] = touch ? ti : 0.0;
     if constexpr (!C::fixedPartner) otj[k] = touch ? tj : 0.0;
-    oxi[k] = touch ? xiRaw : -1.0;
     odiss[k] = touch ? diss : 0.0;
+    maxXi = std::max(maxXi, xi);
+    contacts += touch ? 1 : 0;
   }
+  return {maxXi, contacts};
+}
+
+/// Sum of v[k0..k1) in a fixed pattern: four interleaved partial sums, added in a fixed order. Written out,
+/// so the result is the same for any vector width (the compiler may keep the four sums in one register).
+inline double fixedOrderSum(const double* __restrict v, std::size_t k0, std::size_t k1) {
+  double a0 = 0, a1 = 0, a2 = 0, a3 = 0;
+  std::size_t k = k0;
+  for (; k + 4 <= k1; k += 4) {
+    a0 += v[k];
+    a1 += v[k + 1];
+    a2 += v[k + 2];
+    a3 += v[k + 3];
+  }
+  for (; k < k1; ++k) a0 += v[k];
+  return (a0 + a1) + (a2 + a3);
 }
 
 }  // namespace gran::detail

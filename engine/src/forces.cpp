@@ -22,6 +22,7 @@ namespace {
 using detail::minImage;
 using detail::SlotInput;
 using detail::SlotOutput;
+using detail::SlotCounts;
 
 constexpr int kChunk = 512;  // disks per chunk: fixed, so the reduction order is fixed
 
@@ -31,20 +32,20 @@ using Sums = Simulation::Impl::ForceSums;
 // The arithmetic is the same in all three (no FMA, exact sqrt and division), so every machine gets the
 // same bits; only the width of the vectors differs.
 template <class C>
-void slotsBase(const SlotInput& in, const SlotOutput& out, std::size_t k0, std::size_t k1) {
-  detail::contactSlots<C>(in, out, k0, k1);
+SlotCounts slotsBase(const SlotInput& in, const SlotOutput& out, std::size_t k0, std::size_t k1) {
+  return detail::contactSlots<C>(in, out, k0, k1);
 }
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 #define GRAN_SLOT_DISPATCH 1
 template <class C>
-__attribute__((target("avx2"))) void slotsAvx2(const SlotInput& in, const SlotOutput& out, std::size_t k0,
-                                              std::size_t k1) {
-  detail::contactSlots<C>(in, out, k0, k1);
+__attribute__((target("avx2"))) SlotCounts slotsAvx2(const SlotInput& in, const SlotOutput& out, std::size_t k0,
+                                                    std::size_t k1) {
+  return detail::contactSlots<C>(in, out, k0, k1);
 }
 template <class C>
-__attribute__((target("avx512f,avx512vl,avx512dq,prefer-vector-width=512"))) void slotsAvx512(
+__attribute__((target("avx512f,avx512vl,avx512dq,prefer-vector-width=512"))) SlotCounts slotsAvx512(
     const SlotInput& in, const SlotOutput& out, std::size_t k0, std::size_t k1) {
-  detail::contactSlots<C>(in, out, k0, k1);
+  return detail::contactSlots<C>(in, out, k0, k1);
 }
 #endif
 
@@ -62,13 +63,13 @@ const Isa kBestIsa = detectIsa();
 std::atomic<Isa> gIsa{kBestIsa};
 
 template <class C>
-void slots(const SlotInput& in, const SlotOutput& out, std::size_t k0, std::size_t k1) {
+SlotCounts slots(const SlotInput& in, const SlotOutput& out, std::size_t k0, std::size_t k1) {
 #ifdef GRAN_SLOT_DISPATCH
   const Isa isa = gIsa.load(std::memory_order_relaxed);
   if (isa == Isa::Avx512) return slotsAvx512<C>(in, out, k0, k1);
   if (isa == Isa::Avx2) return slotsAvx2<C>(in, out, k0, k1);
 #endif
-  slotsBase<C>(in, out, k0, k1);
+  return slotsBase<C>(in, out, k0, k1);
 }
 
 // The scalar law, for the few fixed disks too large for the grid (checked against every mobile disk).
@@ -87,7 +88,8 @@ inline bool bigContact(const detail::ContactLaw& law, double dx, double dz, doub
 }
 
 // Phase 2 for the disks of chunk ch (each disk writes only its own entries, so chunks are independent).
-Sums gatherChunk(Simulation::Impl& m, const detail::ContactLaw& law, int ch) {
+// Adds the very large fixed disks' contacts to `sums`.
+void gatherChunk(Simulation::Impl& m, const detail::ContactLaw& law, int ch, Sums& sums) {
   const auto& s = m.s;
   const auto& c = m.c;
   const double* __restrict mass = c.mass.data();
@@ -95,13 +97,9 @@ Sums gatherChunk(Simulation::Impl& m, const detail::ContactLaw& law, int ch) {
   const double* __restrict mfz = m.slotM.fz.data();
   const double* __restrict mti = m.slotM.ti.data();
   const double* __restrict mtj = m.slotM.tj.data();
-  const double* __restrict mxi = m.slotM.xi.data();
-  const double* __restrict mds = m.slotM.diss.data();
   const double* __restrict bfx = m.slotF.fx.data();
   const double* __restrict bfz = m.slotF.fz.data();
   const double* __restrict bti = m.slotF.ti.data();
-  const double* __restrict bxi = m.slotF.xi.data();
-  const double* __restrict bds = m.slotF.diss.data();
   const std::uint32_t* __restrict mStart = m.nbMobile.start.data();
   const std::uint32_t* __restrict bStart = m.nbFixed.start.data();
   const std::uint32_t* __restrict inStart = m.nbIncoming.start.data();
@@ -111,31 +109,19 @@ Sums gatherChunk(Simulation::Impl& m, const detail::ContactLaw& law, int ch) {
   double* __restrict tq = m.tq.data();
   const double gx = c.gx, gz = c.gz, L = s.length, hL = 0.5 * s.length;
   const bool anyBig = !m.bigFixed.empty();
-  Sums sums;
   const int i1 = std::min(s.n, (ch + 1) * kChunk);
   for (int i = ch * kChunk; i < i1; ++i) {
     double fxi = mass[i] * gx, fzi = mass[i] * gz, ti = 0.0;
-    double maxXi = sums.maxXi, diss = sums.diss;
-    int contacts = sums.contacts;
     for (std::uint32_t k = mStart[i]; k < mStart[i + 1]; ++k) {
       fxi += mfx[k];
       fzi += mfz[k];
       ti += mti[k];
-      maxXi = std::max(maxXi, mxi[k]);
-      diss += mds[k];
-      contacts += mxi[k] >= 0.0 ? 1 : 0;
     }
     for (std::uint32_t k = bStart[i]; k < bStart[i + 1]; ++k) {
       fxi += bfx[k];
       fzi += bfz[k];
       ti += bti[k];
-      maxXi = std::max(maxXi, bxi[k]);
-      diss += bds[k];
-      contacts += bxi[k] >= 0.0 ? 1 : 0;
     }
-    sums.maxXi = maxXi;
-    sums.diss = diss;
-    sums.contacts = contacts;
     if (anyBig) {
       const double xi = s.X[0][i], zi = s.Z[0][i];
       for (const std::uint32_t j : m.bigFixed) {
@@ -158,7 +144,6 @@ Sums gatherChunk(Simulation::Impl& m, const detail::ContactLaw& law, int ch) {
     fz[i] = fzi;
     tq[i] = ti;
   }
-  return sums;
 }
 
 void resizeSlots(Simulation::Impl::SlotArrays& a, std::size_t n, bool withTj) {
@@ -166,7 +151,6 @@ void resizeSlots(Simulation::Impl::SlotArrays& a, std::size_t n, bool withTj) {
   a.fz.resize(n);
   a.ti.resize(n);
   if (withTj) a.tj.resize(n);
-  a.xi.resize(n);
   a.diss.resize(n);
 }
 
@@ -191,24 +175,29 @@ void forcePass(Simulation::Impl& m) {
   inF.jz = s.fixZ.data();
   inF.jr = s.fixR.data();
   const SlotOutput outM{m.slotM.fx.data(), m.slotM.fz.data(), m.slotM.ti.data(), m.slotM.tj.data(),
-                        m.slotM.xi.data(), m.slotM.diss.data()};
-  const SlotOutput outF{m.slotF.fx.data(), m.slotF.fz.data(), m.slotF.ti.data(), nullptr, m.slotF.xi.data(),
-                        m.slotF.diss.data()};
+                        m.slotM.diss.data()};
+  const SlotOutput outF{m.slotF.fx.data(), m.slotF.fz.data(), m.slotF.ti.data(), nullptr, m.slotF.diss.data()};
   const detail::ContactLaw big{law.kN, law.gammaN, law.gammaS, law.mu, kClamp, kLiteral, kContactLever};
   const int chunks = (n + kChunk - 1) / kChunk;
   m.chunkSums.resize(static_cast<std::size_t>(chunks));
   Sums* chunkSums = m.chunkSums.data();
   const std::uint32_t* mStart = m.nbMobile.start.data();
   const std::uint32_t* bStart = m.nbFixed.start.data();
+  // Phase 1 also reduces its chunk's overlap, contact count and power (the power in a fixed order).
   auto phase1 = [&](int ch) {
     const int i0 = ch * kChunk, i1 = std::min(n, (ch + 1) * kChunk);
-    slots<MobileCfg>(inM, outM, mStart[i0], mStart[i1]);
-    slots<FixedCfg>(inF, outF, bStart[i0], bStart[i1]);
+    const SlotCounts a = slots<MobileCfg>(inM, outM, mStart[i0], mStart[i1]);
+    const SlotCounts b = slots<FixedCfg>(inF, outF, bStart[i0], bStart[i1]);
+    Sums& sums = chunkSums[ch];
+    sums.maxXi = std::max(a.maxXi, b.maxXi);
+    sums.contacts = a.contacts + b.contacts;
+    sums.diss = detail::fixedOrderSum(outM.diss, mStart[i0], mStart[i1]) +
+                detail::fixedOrderSum(outF.diss, bStart[i0], bStart[i1]);
   };
   // Phase 2 reads the slots of phase 1: the pool's run() returns only when every chunk is done.
   detail::ThreadPool* pool = m.pool.get(m.p.threads);
   detail::runChunks(pool, chunks, phase1);
-  detail::runChunks(pool, chunks, [&](int ch) { chunkSums[ch] = gatherChunk(m, big, ch); });
+  detail::runChunks(pool, chunks, [&](int ch) { gatherChunk(m, big, ch, chunkSums[ch]); });
   Sums total;
   for (int k = 0; k < chunks; ++k) {
     total.maxXi = std::max(total.maxXi, chunkSums[k].maxXi);

@@ -74,7 +74,7 @@ struct Simulation::Impl {
   std::vector<std::uint32_t> mobileOwner;       // per slot of nbMobile: its row i
   std::vector<std::uint32_t> fixedOwner;        // per slot of nbFixed: its row i
   struct SlotArrays {                           // per slot: phase 1 of the force pass (contact_slots.hpp)
-    std::vector<double> fx, fz, ti, tj, xi, diss;
+    std::vector<double> fx, fz, ti, tj, diss;
   };
   SlotArrays slotM, slotF;                      // mobile-mobile and mobile-fixed slots
   struct ForceSums {
