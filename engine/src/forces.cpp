@@ -24,7 +24,7 @@ using detail::SlotInput;
 using detail::SlotOutput;
 using detail::SlotCounts;
 
-constexpr int kChunk = 512;  // disks per chunk: fixed, so the reduction order is fixed
+constexpr int kChunk = Simulation::Impl::kForceChunk;
 
 using Sums = Simulation::Impl::ForceSums;
 
@@ -155,7 +155,7 @@ void resizeSlots(Simulation::Impl::SlotArrays& a, std::size_t n, bool withTj) {
 }
 
 template <bool kLiteral, bool kContactLever, bool kClamp, bool kUniform>
-void forcePass(Simulation::Impl& m) {
+void forcePass(Simulation::Impl& m, const std::function<void(std::size_t, std::size_t)>* tail) {
   using MobileCfg = detail::SlotConfig<kLiteral, kContactLever, kClamp, kUniform, false>;
   using FixedCfg = detail::SlotConfig<kLiteral, kContactLever, kClamp, kUniform, true>;
   auto& s = m.s;
@@ -197,7 +197,10 @@ void forcePass(Simulation::Impl& m) {
   // Phase 2 reads the slots of phase 1: the pool's run() returns only when every chunk is done.
   detail::ThreadPool* pool = m.pool.get(m.p.threads);
   detail::runChunks(pool, chunks, phase1);
-  detail::runChunks(pool, chunks, [&](int ch) { gatherChunk(m, big, ch, chunkSums[ch]); });
+  detail::runChunks(pool, chunks, [&](int ch) {
+    gatherChunk(m, big, ch, chunkSums[ch]);
+    if (tail) (*tail)(static_cast<std::size_t>(ch) * kChunk, static_cast<std::size_t>(std::min(n, (ch + 1) * kChunk)));
+  });
   Sums total;
   for (int k = 0; k < chunks; ++k) {
     total.maxXi = std::max(total.maxXi, chunkSums[k].maxXi);
@@ -220,29 +223,29 @@ bool setSlotIsa(Isa isa) {
 }
 }  // namespace detail
 
-void Simulation::Impl::computeForces() {
+void Simulation::Impl::computeForces(const std::function<void(std::size_t, std::size_t)>* tail) {
   const bool lit = p.contact.rotation == RotationConvention::PaperLiteral;
   const bool lever = p.contact.leverArm == LeverArm::ContactPoint;
   const bool clamp = p.contact.clampNormal;
   const bool uniform = c.uniformMeff > 0;
   const int key = (lit ? 8 : 0) | (lever ? 4 : 0) | (clamp ? 2 : 0) | (uniform ? 1 : 0);
   switch (key) {
-    case 0: forcePass<false, false, false, false>(*this); break;
-    case 1: forcePass<false, false, false, true>(*this); break;
-    case 2: forcePass<false, false, true, false>(*this); break;
-    case 3: forcePass<false, false, true, true>(*this); break;
-    case 4: forcePass<false, true, false, false>(*this); break;
-    case 5: forcePass<false, true, false, true>(*this); break;
-    case 6: forcePass<false, true, true, false>(*this); break;
-    case 7: forcePass<false, true, true, true>(*this); break;
-    case 8: forcePass<true, false, false, false>(*this); break;
-    case 9: forcePass<true, false, false, true>(*this); break;
-    case 10: forcePass<true, false, true, false>(*this); break;
-    case 11: forcePass<true, false, true, true>(*this); break;
-    case 12: forcePass<true, true, false, false>(*this); break;
-    case 13: forcePass<true, true, false, true>(*this); break;
-    case 14: forcePass<true, true, true, false>(*this); break;
-    default: forcePass<true, true, true, true>(*this); break;
+    case 0: forcePass<false, false, false, false>(*this, tail); break;
+    case 1: forcePass<false, false, false, true>(*this, tail); break;
+    case 2: forcePass<false, false, true, false>(*this, tail); break;
+    case 3: forcePass<false, false, true, true>(*this, tail); break;
+    case 4: forcePass<false, true, false, false>(*this, tail); break;
+    case 5: forcePass<false, true, false, true>(*this, tail); break;
+    case 6: forcePass<false, true, true, false>(*this, tail); break;
+    case 7: forcePass<false, true, true, true>(*this, tail); break;
+    case 8: forcePass<true, false, false, false>(*this, tail); break;
+    case 9: forcePass<true, false, false, true>(*this, tail); break;
+    case 10: forcePass<true, false, true, false>(*this, tail); break;
+    case 11: forcePass<true, false, true, true>(*this, tail); break;
+    case 12: forcePass<true, true, false, false>(*this, tail); break;
+    case 13: forcePass<true, true, false, true>(*this, tail); break;
+    case 14: forcePass<true, true, true, false>(*this, tail); break;
+    default: forcePass<true, true, true, true>(*this, tail); break;
   }
 }
 

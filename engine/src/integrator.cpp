@@ -4,13 +4,6 @@
 
 namespace gran::detail {
 
-// Compiled for AVX2 and for the baseline, chosen at run time: the same arithmetic (no FMA: the build uses
-// -ffp-contract=off), so results are identical on every machine.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
-#define GRAN_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define GRAN_CLONES
-#endif
 
 GRAN_CLONES void predict6(double* __restrict y0, double* __restrict y1, double* __restrict y2, double* __restrict y3,
               double* __restrict y4, double* __restrict y5, double* __restrict v, double invDt, std::size_t n) {

@@ -6,6 +6,14 @@
 
 #include <cstddef>
 
+// Element-wise loops compiled for AVX-512, AVX2 and the baseline, chosen at run time: the same arithmetic (no
+// FMA: the build uses -ffp-contract=off), so results are identical on every machine.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
+#define GRAN_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define GRAN_CLONES
+#endif
+
 namespace gran::detail {
 
 // Gear corrector coefficients for q'' = f(q, q'), physics.md §3.2 [AT87, after Gear 1966].

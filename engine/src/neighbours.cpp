@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "integrator.hpp"
 #include "state.hpp"
 
 namespace gran {
@@ -14,7 +15,7 @@ namespace {
 
 // Number of particles that moved more than sqrt(lim2) since the build; branch-free so it vectorises.
 // A moved distance is the minimum image, valid while no particle moves L/2 between builds.
-std::size_t movedCount(const double* __restrict x, const double* __restrict z, const double* __restrict rx,
+GRAN_CLONES std::size_t movedCount(const double* __restrict x, const double* __restrict z, const double* __restrict rx,
                        const double* __restrict rz, std::size_t n, double L, double lim2) {
   const double hL = 0.5 * L;
   std::size_t moved = 0;
@@ -33,9 +34,13 @@ std::size_t movedCount(const double* __restrict x, const double* __restrict z, c
 
 bool Simulation::Impl::needsRebuild() const {
   if (!listValid) return true;
+  return movedIn(0, static_cast<std::size_t>(s.n)) > 0;
+}
+
+std::size_t Simulation::Impl::movedIn(std::size_t b, std::size_t e) const {
   const double half = 0.5 * p.skin * p.radius;
-  return movedCount(s.X[0].data(), s.Z[0].data(), s.refX.data(), s.refZ.data(), static_cast<std::size_t>(s.n),
-                    s.length, half * half) > 0;
+  return movedCount(s.X[0].data() + b, s.Z[0].data() + b, s.refX.data() + b, s.refZ.data() + b, e - b, s.length,
+                    half * half);
 }
 
 void Simulation::Impl::rebuildNeighbours(bool fromReference) {

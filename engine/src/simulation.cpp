@@ -231,9 +231,15 @@ StepResult Simulation::step(std::int64_t count) {
   auto& s = m.s;
   StepResult res;
   const auto n = static_cast<std::size_t>(s.n);
+  // Per-chunk results of the parallel phases, reduced in chunk order (moved counts and finite checks only).
+  const std::size_t chunk = Impl::kForceChunk;
+  const std::size_t chunks = (n + chunk - 1) / chunk;
+  std::vector<std::size_t> moved(chunks);
+  std::vector<double> finiteSum(chunks);
   for (std::int64_t k = 0; k < count; ++k) {
     const double dt = s.dt, invDt = 1.0 / dt, h2 = 0.5 * dt * dt;
     const bool verlet = m.p.scheme == Scheme::VelocityVerlet;
+    const bool pec2 = m.p.scheme == Scheme::Gear6PEC2;
     detail::ThreadPool* pool = m.pool.get(m.p.threads);
     // The three coordinate families on a sub-range [b, e) of the disks (element-wise, so any split gives
     // the same numbers).
@@ -251,41 +257,58 @@ StepResult Simulation::step(std::int64_t count) {
       op(fz);
       op(fw);
     };
-    auto forAll = [&](auto&& op) {
-      detail::forChunks(pool, n, [&](std::size_t b, std::size_t e) { families(b, e, op); });
-    };
-    if (verlet)
-      forAll([&](auto& f) { detail::verletFirst(f, invDt); });
-    else
-      forAll([&](auto& f) { detail::gearPredict(f, invDt); });
-    if (m.needsRebuild()) m.rebuildNeighbours(false);
-    m.computeForces();
-    if (verlet) {
-      forAll([&](auto& f) { detail::verletSecond(f, h2, invDt); });
-    } else {
-      forAll([&](auto& f) { detail::gearCorrect(f, h2, invDt); });
-      if (m.p.scheme == Scheme::Gear6PEC2) {
-        // Second corrector pass: forces at the corrected state (not the paper's scheme).
-        m.computeForces();
-        forAll([&](auto& f) { detail::gearCorrect(f, h2, invDt); });
+    // Predictor, fused with the neighbour-list check of its chunk (one pass, no serial sweep).
+    const bool listValid = m.listValid;
+    detail::runChunks(pool, static_cast<int>(chunks), [&](int c) {
+      const std::size_t b = c * chunk, e = std::min(n, b + chunk);
+      if (verlet)
+        families(b, e, [&](auto& f) { detail::verletFirst(f, invDt); });
+      else
+        families(b, e, [&](auto& f) { detail::gearPredict(f, invDt); });
+      moved[c] = listValid ? m.movedIn(b, e) : 0;
+    });
+    std::size_t movedTotal = 0;
+    for (const std::size_t v : moved) movedTotal += v;
+    if (!listValid || movedTotal > 0) m.rebuildNeighbours(false);
+    // Corrector of each chunk as soon as its forces are complete; the last pass also wraps x into [0, L)
+    // (derivatives are unaffected) and sums positions and spins to catch non-finite values.
+    const double L = s.length;
+    auto wrapAndCheck = [&](std::size_t b, std::size_t e) {
+      double* __restrict x = s.X[0].data();
+      const double* __restrict z = s.Z[0].data();
+      const double* __restrict w1 = s.W[1].data();
+      double sum = 0;
+      for (std::size_t i = b; i < e; ++i) {
+        const double xi = x[i];
+        sum += xi + z[i] + w1[i];
+        if (xi < 0.0 || xi >= L) {
+          const double w = std::floor(xi / L);
+          x[i] = xi - w * L;
+          if (x[i] >= L) x[i] -= L;
+          s.wraps[i] += static_cast<std::int32_t>(w);
+        }
       }
+      finiteSum[b / chunk] = sum;
+    };
+    const std::function<void(std::size_t, std::size_t)> correctLast = [&](std::size_t b, std::size_t e) {
+      if (verlet)
+        families(b, e, [&](auto& f) { detail::verletSecond(f, h2, invDt); });
+      else
+        families(b, e, [&](auto& f) { detail::gearCorrect(f, h2, invDt); });
+      wrapAndCheck(b, e);
+    };
+    if (pec2) {
+      // First corrector pass, then forces at the corrected state and the second pass (not the paper's scheme).
+      const std::function<void(std::size_t, std::size_t)> correctFirst = [&](std::size_t b, std::size_t e) {
+        families(b, e, [&](auto& f) { detail::gearCorrect(f, h2, invDt); });
+      };
+      m.computeForces(&correctFirst);
     }
+    m.computeForces(&correctLast);
     s.dissipated += m.dissPower * dt;
     ++s.step;
-    // Wrap x into [0, L) (derivatives are unaffected) and watch for non-finite values.
-    const double L = s.length;
     double sum = 0;
-    double* __restrict x = s.X[0].data();
-    for (std::size_t i = 0; i < n; ++i) {
-      const double xi = x[i];
-      sum += xi + s.Z[0][i] + s.W[1][i];
-      if (xi < 0.0 || xi >= L) {
-        const double w = std::floor(xi / L);
-        x[i] = xi - w * L;
-        if (x[i] >= L) x[i] -= L;
-        s.wraps[i] += static_cast<std::int32_t>(w);
-      }
-    }
+    for (const double v : finiteSum) sum += v;
     std::string why;
     if (!std::isfinite(sum)) {
       why = "non-finite positions or spins";

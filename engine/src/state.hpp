@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <random>
 #include <string>
 #include <vector>
@@ -110,8 +111,15 @@ struct Simulation::Impl {
   // neighbours.cpp
   void rebuildNeighbours(bool fromReference);
   bool needsRebuild() const;
+  /// Disks in [b, e) that moved more than half the skin since the last build (part of needsRebuild).
+  std::size_t movedIn(std::size_t b, std::size_t e) const;
   // forces.cpp
-  void computeForces();
+  /// Disks per chunk of the force pass; fixed, so every reduction has a fixed order.
+  static constexpr int kForceChunk = 512;
+  /// Forces and torques of the current state. `tail`, if given, is called for each chunk's disk range
+  /// [b, e) as soon as that chunk's forces are complete, on the thread that computed them: the step fuses
+  /// its corrector into the force pass this way (one pass over memory, one synchronisation fewer).
+  void computeForces(const std::function<void(std::size_t, std::size_t)>* tail = nullptr);
   // clusters.cpp
   void updateClusters(bool force);
   void recomputeClusterSummary();
