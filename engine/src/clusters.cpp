@@ -50,20 +50,28 @@ void Simulation::Impl::updateClusters(bool force) {
   const double now = s.time();
   const double L = s.length, hL = 0.5 * L;
   const double lam = p.cluster.lambda;
-  // Candidates come from the neighbour rows, which reach lambda (r_i + r_j)/2 + skin (neighbours.cpp) and
-  // are valid while no particle has moved half a skin; rows are sorted, so the keys come out sorted.
+  // Candidates come from the neighbour rows (force rows plus cluster rows reach lambda (r_i + r_j)/2 + skin,
+  // neighbours.cpp), valid while no particle has moved half a skin; rows are sorted, so keys come out sorted.
   if (needsRebuild()) rebuildNeighbours(false);
   std::vector<std::uint64_t>& keys = clusterKeys;
   keys.clear();
   const double* x = s.X[0].data();
   const double* z = s.Z[0].data();
+  // Per row, the force rows and the cluster rows are each sorted: merge them so the keys stay sorted.
   for (int i = 0; i < n; ++i) {
     const double xi = x[i], zi = z[i], ri = c.radius[i];
-    for (std::uint32_t k = nbMobile.start[i]; k < nbMobile.start[i + 1]; ++k) {
-      const std::uint32_t j = nbMobile.items[k];
+    auto consider = [&](std::uint32_t j) {
       const double cut = 0.5 * lam * (ri + c.radius[j]);
       const double dx = detail::minImage(xi - x[j], L, hL), dz = zi - z[j];
       if (dx * dx + dz * dz < cut * cut) keys.push_back((static_cast<std::uint64_t>(i) << 32) | j);
+    };
+    std::uint32_t a = nbMobile.start[i], b = nbCluster.start[i];
+    const std::uint32_t aEnd = nbMobile.start[i + 1], bEnd = nbCluster.start[i + 1];
+    while (a < aEnd || b < bEnd) {
+      if (b == bEnd || (a < aEnd && nbMobile.items[a] < nbCluster.items[b]))
+        consider(nbMobile.items[a++]);
+      else
+        consider(nbCluster.items[b++]);
     }
   }
   // Merge with the previous timers: a pair still inside keeps its entry time, a new pair starts now,

@@ -72,7 +72,7 @@ void Simulation::Impl::rebuildNeighbours(bool fromReference) {
   grid.build(allX.data(), allZ.data(), allX.size(), L, cell);
 
   pairScratch.clear();
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> fixedPairs;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> fixedPairs, clusterPairs;
   const auto un = static_cast<std::uint32_t>(n);
   grid.forEachCandidate([&](std::uint32_t a, std::uint32_t b) {
     if (a >= un && b >= un) return;  // bed-bed pairs never interact
@@ -80,20 +80,28 @@ void Simulation::Impl::rebuildNeighbours(bool fromReference) {
     const double ra = c.radius[a];
     const double rb = b < un ? c.radius[b] : s.fixR[gridFixed[b - un]];
     const double dx = minImage(allX[a] - allX[b], L, hL), dz = allZ[a] - allZ[b];
-    // Mobile pairs are listed out to the cluster distance as well, so the cluster check can use the rows.
-    const double reach = b < un ? std::max(ra + rb, clusterReach * (ra + rb)) : ra + rb;
-    const double cut = reach + skinAbs;
-    if (dx * dx + dz * dz >= cut * cut) return;
-    if (b < un)
-      pairScratch.emplace_back(a, b);
-    else
-      fixedPairs.emplace_back(a, gridFixed[b - un]);
+    // Pairs that can touch before the next rebuild go to the force rows; mobile pairs beyond that but within
+    // the cluster distance go to the cluster rows only (the force pass would evaluate them for nothing).
+    const double d2 = dx * dx + dz * dz;
+    const double contactCut = ra + rb + skinAbs;
+    if (d2 < contactCut * contactCut) {
+      if (b < un)
+        pairScratch.emplace_back(a, b);
+      else
+        fixedPairs.emplace_back(a, gridFixed[b - un]);
+      return;
+    }
+    const double clusterCut = clusterReach * (ra + rb) + skinAbs;
+    if (b < un && d2 < clusterCut * clusterCut) clusterPairs.emplace_back(a, b);
   });
   nbMobile.assign(static_cast<std::size_t>(n), pairScratch);
   // Partners in ascending order: deterministic, cache-friendlier, and the cluster keys come out sorted.
   for (int i = 0; i < n; ++i)
     std::sort(nbMobile.items.begin() + nbMobile.start[i], nbMobile.items.begin() + nbMobile.start[i + 1]);
   nbFixed.assign(static_cast<std::size_t>(n), fixedPairs);
+  nbCluster.assign(static_cast<std::size_t>(n), clusterPairs);
+  for (int i = 0; i < n; ++i)
+    std::sort(nbCluster.items.begin() + nbCluster.start[i], nbCluster.items.begin() + nbCluster.start[i + 1]);
   // Owners per slot, for the force pass's loop over slots.
   auto owners = [n](const detail::PairRows& rows, std::vector<std::uint32_t>& out) {
     out.resize(rows.items.size());

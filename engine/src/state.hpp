@@ -71,6 +71,7 @@ struct Simulation::Impl {
   // derived, rebuilt on demand
   std::vector<std::uint32_t> bigFixed;          // fixed disks too large for the grid (checked against all)
   detail::PairRows nbMobile, nbFixed;           // neighbour rows: mobile-mobile (j > i), mobile-fixed
+  detail::PairRows nbCluster;                   // mobile pairs (j > i) within the cluster distance but not nbMobile
   detail::PairRows nbIncoming;                  // per disk j: slots k of pairs (i < j, j), ascending i
   std::vector<std::uint32_t> mobileOwner;       // per slot of nbMobile: its row i
   std::vector<std::uint32_t> fixedOwner;        // per slot of nbFixed: its row i
