@@ -13,7 +13,8 @@ namespace {
 constexpr int kSpins = 2000;  // ~50-100 us of spinning before blocking
 }
 
-ThreadPool::ThreadPool(int threads) : m_threads(threads < 1 ? 1 : threads) {
+ThreadPool::ThreadPool(int threads)
+    : m_threads(threads < 1 ? 1 : threads), m_blocks(std::make_unique<Block[]>(static_cast<std::size_t>(m_threads))) {
   for (int id = 1; id < m_threads; ++id) m_workers.emplace_back([this, id] { worker(id); });
 }
 
@@ -25,9 +26,14 @@ ThreadPool::~ThreadPool() {
 }
 
 void ThreadPool::share(int id) {
-  const int b = static_cast<int>(static_cast<long long>(m_chunks) * id / m_threads);
-  const int e = static_cast<int>(static_cast<long long>(m_chunks) * (id + 1) / m_threads);
-  for (int c = b; c < e; ++c) (*m_task)(c);
+  // Own block first, then the others' unclaimed chunks. A chunk is claimed by one fetch_add, so each runs
+  // exactly once; which thread runs it never changes a result (callers reduce per chunk, in chunk order).
+  for (int k = 0; k < m_threads; ++k) {
+    Block& b = m_blocks[static_cast<std::size_t>((id + k) % m_threads)];
+    for (int c = b.next.fetch_add(1, std::memory_order_relaxed); c < b.end;
+         c = b.next.fetch_add(1, std::memory_order_relaxed))
+      (*m_task)(c);
+  }
 }
 
 void ThreadPool::worker(int id) {
@@ -52,6 +58,11 @@ void ThreadPool::worker(int id) {
 void ThreadPool::run(int chunks, const std::function<void(int)>& fn) {
   m_task = &fn;
   m_chunks = chunks;
+  for (int t = 0; t < m_threads; ++t) {
+    Block& b = m_blocks[static_cast<std::size_t>(t)];
+    b.next.store(static_cast<int>(static_cast<long long>(chunks) * t / m_threads), std::memory_order_relaxed);
+    b.end = static_cast<int>(static_cast<long long>(chunks) * (t + 1) / m_threads);
+  }
   m_remaining.store(m_threads - 1, std::memory_order_relaxed);
   m_generation.fetch_add(1, std::memory_order_acq_rel);  // publishes m_task and m_chunks
   m_generation.notify_all();

@@ -24,8 +24,10 @@ public:
   ThreadPool& operator=(const ThreadPool&) = delete;
 
   int size() const { return m_threads; }
-  /// Runs fn(c) for every chunk c in [0, chunks), contiguous blocks of chunks per thread; returns when all
-  /// are done. Not re-entrant.
+  /// Runs fn(c) for every chunk c in [0, chunks), each exactly once; returns when all are done. Each thread
+  /// starts on its own contiguous block of chunks (cache affinity: every phase of a step gives a thread the
+  /// same disks), then takes unclaimed chunks from the other blocks, so a thread that the OS deschedules
+  /// (a busy GUI, another program) does not hold the others up. Not re-entrant.
   void run(int chunks, const std::function<void(int)>& fn);
 
 private:
@@ -38,6 +40,12 @@ private:
   std::atomic<bool> m_stop{false};
   const std::function<void(int)>* m_task = nullptr;
   int m_chunks = 0;
+  // Per thread: the next unclaimed chunk of its block and the block's end (one cache line each).
+  struct alignas(64) Block {
+    std::atomic<int> next{0};
+    int end = 0;
+  };
+  std::unique_ptr<Block[]> m_blocks;
 };
 
 /// Holds a pool that is not copied with its owner (a copied Simulation makes its own when needed).
