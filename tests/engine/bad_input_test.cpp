@@ -316,3 +316,25 @@ TEST(Cli, SmokeRunWritesEnergyCsvAndCheckpoint) {
   EXPECT_TRUE(std::filesystem::exists(dir + "/out/scenario.json"));
   std::filesystem::remove_all(dir);
 }
+
+// A checkpoint continues with its own parameters; only the thread count may change, and it never changes the
+// result (issue 5). A physics override is refused with a one-line reason.
+TEST(Cli, ResumeTakesThreadsAndRefusesPhysicsOverrides) {
+  const std::string dir = tempDir("cli_resume");
+  ASSERT_EQ(runCli("--preset smoke --steps 100 -q --out '" + dir + "/a'", dir).exitCode, 0);
+  const std::string ck = "'" + dir + "/a/checkpoint.chk'";
+  for (const char* t : {"1", "2"}) {
+    const CliResult r = runCli("--resume " + ck + " --threads " + t + " --steps 100 -q --out '" + dir + "/t" + t + "'", dir);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+  }
+  const Simulation one = loadCheckpoint(dir + "/t1/checkpoint.chk");
+  const Simulation two = loadCheckpoint(dir + "/t2/checkpoint.chk");
+  EXPECT_EQ(one.stepCount(), 200);
+  EXPECT_EQ(two.params().threads, 2);
+  EXPECT_EQ(one.stateHash(), two.stateHash());
+  const CliResult bad = runCli("--resume " + ck + " --angle 10 --steps 10 --out '" + dir + "/b'", dir);
+  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_EQ(lines(bad.err), 1) << bad.err;
+  EXPECT_NE(bad.err.find("--resume"), std::string::npos) << bad.err;
+  std::filesystem::remove_all(dir);
+}
