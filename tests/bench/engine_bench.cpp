@@ -43,9 +43,10 @@ const gran::Simulation& flowing(int n, gran::Scheme scheme, double settle) {
   return *slot;
 }
 
-void run(benchmark::State& state, gran::Scheme scheme, double settle) {
+void run(benchmark::State& state, gran::Scheme scheme, double settle, int threads = 1) {
   const int n = static_cast<int>(state.range(0));
   gran::Simulation sim = flowing(n, scheme, settle);
+  sim.setThreads(threads);  // results are identical for any thread count (tests/engine/threads_test.cpp)
   const std::int64_t batch = std::max<std::int64_t>(1, 400000 / n);
   for (auto _ : state) {
     const auto r = sim.step(batch);
@@ -59,10 +60,15 @@ void run(benchmark::State& state, gran::Scheme scheme, double settle) {
 void BM_Gear6Flowing(benchmark::State& s) { run(s, gran::Scheme::Gear6, 4.0); }
 void BM_VerletFlowing(benchmark::State& s) { run(s, gran::Scheme::VelocityVerlet, 4.0); }
 void BM_Gear6Settling(benchmark::State& s) { run(s, gran::Scheme::Gear6, 0.0); }
+void BM_Gear6Flowing2Threads(benchmark::State& s) { run(s, gran::Scheme::Gear6, 4.0, 2); }
+void BM_VerletFlowing2Threads(benchmark::State& s) { run(s, gran::Scheme::VelocityVerlet, 4.0, 2); }
 
 }  // namespace
 
 BENCHMARK(BM_Gear6Settling)->Arg(400)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_Gear6Flowing)->Arg(400)->Arg(4000)->Arg(40000)->Arg(160000)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_VerletFlowing)->Arg(400)->Arg(4000)->Arg(40000)->Arg(160000)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+// Issue 5: two threads against one at N >= 40,000 (the pool splits the step into chunks of 512 disks).
+BENCHMARK(BM_Gear6Flowing2Threads)->Arg(4000)->Arg(40000)->Arg(160000)->Unit(benchmark::kMillisecond)->MinTime(1.0)->UseRealTime();
+BENCHMARK(BM_VerletFlowing2Threads)->Arg(4000)->Arg(40000)->Arg(160000)->Unit(benchmark::kMillisecond)->MinTime(1.0)->UseRealTime();
 BENCHMARK_MAIN();
