@@ -2,7 +2,7 @@
 // Phase 1 of the force pass as a loop over pair slots, written so the compiler vectorises it (issue 5):
 // every listed pair (owner i, partner j) is one slot k; the loop loads both disks by index (gathers),
 // evaluates contact_law.hpp's law branch-free (a pair that does not touch computes garbage that a select
-// turns into zeros) and stores the slot's force, torques, overlap and dissipated power in separate arrays.
+// turns into zeros) and stores the slot's force, torques and dissipated power in separate arrays.
 // Phase 2 (forces.cpp) sums the slots per disk in a fixed order.
 //
 // The arithmetic is evaluateContact's, operation for operation, and -ffp-contract=off forbids fused

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: MIT
 // The force pass, in two phases so that results do not depend on the number of threads (issue 5):
 //  1. every listed pair slot (mobile-mobile, each pair once; mobile-fixed) is evaluated on its own by the
-//     vectorised slot loop (contact_slots.hpp), which stores its force, torques, overlap and power;
+//     vectorised slot loop (contact_slots.hpp), which stores its force, torques and power and reduces the
+//     chunk's largest overlap and contact count;
 //  2. every disk sums gravity, its own slots in ascending order, its fixed-disk slots, the very large fixed
-//     disks, and the reactions of the pairs where it is the partner, in ascending owner order.
+//     disks, and the reactions of the pairs where it is the partner, in ascending owner order; then the
+//     step's corrector runs on the chunk (the `tail` callback), while its data are in cache.
 // Both phases are split into fixed chunks of disks (phase 1 takes the slots those disks own) and run on the
 // pool (thread_pool.hpp); scalar sums (dissipated power, contact count) are reduced chunk by chunk in chunk
 // order. Threads only decide who computes a chunk, never the order of a sum, so one thread and many give
