@@ -13,7 +13,7 @@ set_target_properties(gran_engine PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(gran_engine PRIVATE -fno-math-errno)
 # `#pragma omp simd` marks the loops that must vectorise (contact_slots.hpp); no OpenMP runtime is used.
 target_compile_options(gran_engine PRIVATE -fopenmp-simd)
-# The slot loop selects between computed values; without this GCC sinks arithmetic into branches and then
+# The vector loops select between computed values; without this GCC sinks arithmetic into branches and then
 # cannot if-convert them for AVX2 (no masked instructions). No computed value changes: the engine never
 # reads floating-point exception flags.
-set_source_files_properties(src/forces.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
+target_compile_options(gran_engine PRIVATE -fno-trapping-math)

@@ -6,13 +6,7 @@
 
 #include <cstddef>
 
-// Element-wise loops compiled for AVX-512, AVX2 and the baseline, chosen at run time: the same arithmetic (no
-// FMA: the build uses -ffp-contract=off), so results are identical on every machine.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
-#define GRAN_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
-#else
-#define GRAN_CLONES
-#endif
+#include "clones.hpp"
 
 namespace gran::detail {
 

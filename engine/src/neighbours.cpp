@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "integrator.hpp"
+#include "clones.hpp"
 #include "state.hpp"
 
 namespace gran {

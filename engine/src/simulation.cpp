@@ -12,6 +12,7 @@
 #include "parallel.hpp"
 #include "rng.hpp"
 #include "state.hpp"
+#include "wrap.hpp"
 
 namespace gran {
 
@@ -235,7 +236,7 @@ StepResult Simulation::step(std::int64_t count) {
   const std::size_t chunk = Impl::kForceChunk;
   const std::size_t chunks = (n + chunk - 1) / chunk;
   std::vector<std::size_t> moved(chunks);
-  std::vector<double> finiteSum(chunks);
+  std::vector<std::size_t> nonFinite(chunks);
   for (std::int64_t k = 0; k < count; ++k) {
     const double dt = s.dt, invDt = 1.0 / dt, h2 = 0.5 * dt * dt;
     const bool verlet = m.p.scheme == Scheme::VelocityVerlet;
@@ -274,21 +275,8 @@ StepResult Simulation::step(std::int64_t count) {
     // (derivatives are unaffected) and sums positions and spins to catch non-finite values.
     const double L = s.length;
     auto wrapAndCheck = [&](std::size_t b, std::size_t e) {
-      double* __restrict x = s.X[0].data();
-      const double* __restrict z = s.Z[0].data();
-      const double* __restrict w1 = s.W[1].data();
-      double sum = 0;
-      for (std::size_t i = b; i < e; ++i) {
-        const double xi = x[i];
-        sum += xi + z[i] + w1[i];
-        if (xi < 0.0 || xi >= L) {
-          const double w = std::floor(xi / L);
-          x[i] = xi - w * L;
-          if (x[i] >= L) x[i] -= L;
-          s.wraps[i] += static_cast<std::int32_t>(w);
-        }
-      }
-      finiteSum[b / chunk] = sum;
+      nonFinite[b / chunk] = detail::countNonFinite(s.X[0].data() + b, s.Z[0].data() + b, s.W[1].data() + b, e - b);
+      detail::wrapPeriodic(s.X[0].data() + b, s.wraps.data() + b, e - b, L);
     };
     const std::function<void(std::size_t, std::size_t)> correctLast = [&](std::size_t b, std::size_t e) {
       if (verlet)
@@ -307,10 +295,10 @@ StepResult Simulation::step(std::int64_t count) {
     m.computeForces(&correctLast);
     s.dissipated += m.dissPower * dt;
     ++s.step;
-    double sum = 0;
-    for (const double v : finiteSum) sum += v;
+    std::size_t bad = 0;
+    for (const std::size_t v : nonFinite) bad += v;
     std::string why;
-    if (!std::isfinite(sum)) {
+    if (bad > 0) {
       why = "non-finite positions or spins";
     } else if (m.maxXi > m.p.guard.maxOverlap * m.c.Rs) {
       why = "an overlap of " + fmt(m.maxXi / m.c.Rs) + " R_S (limit guard.max_overlap = " +

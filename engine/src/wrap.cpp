@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: MIT
+#include "wrap.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "clones.hpp"
+
+namespace gran::detail {
+namespace {
+
+GRAN_CLONES std::size_t outside(const double* __restrict x, std::size_t n, double L) {
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < n; ++i) count += (x[i] < 0.0) | (x[i] >= L) ? 1u : 0u;
+  return count;
+}
+
+}  // namespace
+
+GRAN_CLONES std::size_t countNonFinite(const double* __restrict x, const double* __restrict z,
+                                       const double* __restrict w1, std::size_t n) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  std::size_t bad = 0;
+  // |v| < inf is false for NaN and for +-inf.
+  for (std::size_t i = 0; i < n; ++i)
+    bad += (std::abs(x[i]) < inf) & (std::abs(z[i]) < inf) & (std::abs(w1[i]) < inf) ? 0u : 1u;
+  return bad;
+}
+
+void wrapPeriodic(double* x, std::int32_t* wraps, std::size_t n, double L) {
+  if (outside(x, n, L) == 0) return;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double xi = x[i];
+    if (xi < 0.0 || xi >= L) {
+      const double w = std::floor(xi / L);
+      x[i] = xi - w * L;
+      if (x[i] >= L) x[i] -= L;
+      wraps[i] += static_cast<std::int32_t>(w);
+    }
+  }
+}
+
+}  // namespace gran::detail
