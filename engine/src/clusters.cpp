@@ -38,6 +38,10 @@ std::int64_t checkSteps(const SimParams& p, double dt) {
 
 }  // namespace
 
+bool Simulation::Impl::clusterCheckDue(std::int64_t k) const {
+  return p.cluster.enabled && (s.lastClusterCheck < 0 || k - s.lastClusterCheck >= checkSteps(p, s.dt));
+}
+
 void Simulation::Impl::updateClusters(bool force) {
   if (!p.cluster.enabled) {
     s.timers.clear();

@@ -237,6 +237,7 @@ StepResult Simulation::step(std::int64_t count) {
   const std::size_t chunks = (n + chunk - 1) / chunk;
   std::vector<std::size_t> moved(chunks);
   std::vector<std::size_t> nonFinite(chunks);
+  bool predicted = false;  // the state is already predicted for the coming step (fused into the last corrector)
   for (std::int64_t k = 0; k < count; ++k) {
     const double dt = s.dt, invDt = 1.0 / dt, h2 = 0.5 * dt * dt;
     const bool verlet = m.p.scheme == Scheme::VelocityVerlet;
@@ -258,21 +259,34 @@ StepResult Simulation::step(std::int64_t count) {
       op(fz);
       op(fw);
     };
-    // Predictor, fused with the neighbour-list check of its chunk (one pass, no serial sweep).
-    const bool listValid = m.listValid;
-    detail::runChunks(pool, static_cast<int>(chunks), [&](int c) {
-      const std::size_t b = c * chunk, e = std::min(n, b + chunk);
+    // Predictor, fused with the neighbour-list check of its chunk (one pass, no serial sweep). After a step
+    // whose corrector already predicted this one (below), only the list check is left.
+    auto predictChunk = [&](std::size_t b, std::size_t e, bool listValid) {
       if (verlet)
         families(b, e, [&](auto& f) { detail::verletFirst(f, invDt); });
       else
         families(b, e, [&](auto& f) { detail::gearPredict(f, invDt); });
-      moved[c] = listValid ? m.movedIn(b, e) : 0;
-    });
+      moved[b / chunk] = listValid ? m.movedIn(b, e) : 0;
+    };
+    if (!predicted) {
+      const bool listValid = m.listValid;
+      detail::runChunks(pool, static_cast<int>(chunks), [&](int c) {
+        const std::size_t b = c * chunk;
+        predictChunk(b, std::min(n, b + chunk), listValid);
+      });
+    }
+    predicted = false;
     std::size_t movedTotal = 0;
     for (const std::size_t v : moved) movedTotal += v;
-    if (!listValid || movedTotal > 0) m.rebuildNeighbours(false);
-    // Corrector of each chunk as soon as its forces are complete; the last pass also wraps x into [0, L)
-    // (derivatives are unaffected) and sums positions and spins to catch non-finite values.
+    if (!m.listValid || movedTotal > 0) m.rebuildNeighbours(false);
+    // Each chunk's corrector runs as soon as its forces are complete; the last pass also wraps x into [0, L)
+    // (derivatives are unaffected) and checks for non-finite values. When nothing between this step and the
+    // next reads the state (not the batch's last step, no cluster check, no energy guard test), the chunk
+    // also predicts the next step while its data are in cache: the state is read and written once per step
+    // instead of twice, and the arithmetic and its order are the same as predicting at the next step's start.
+    const std::int64_t after = s.step + 1;
+    const bool fuse = k + 1 < count && !m.clusterCheckDue(after) && !m.guardCheckDue(s.timeAt(after));
+    const bool listValidNext = true;  // the rows are valid after this step (rebuilt above if needed)
     const double L = s.length;
     auto wrapAndCheck = [&](std::size_t b, std::size_t e) {
       nonFinite[b / chunk] = detail::countNonFinite(s.X[0].data() + b, s.Z[0].data() + b, s.W[1].data() + b, e - b);
@@ -284,6 +298,7 @@ StepResult Simulation::step(std::int64_t count) {
       else
         families(b, e, [&](auto& f) { detail::gearCorrect(f, h2, invDt); });
       wrapAndCheck(b, e);
+      if (fuse) predictChunk(b, e, listValidNext);
     };
     if (pec2) {
       // First corrector pass, then forces at the corrected state and the second pass (not the paper's scheme).
@@ -336,6 +351,7 @@ StepResult Simulation::step(std::int64_t count) {
       res.message = os.str();
       return res;
     }
+    predicted = fuse;
     ++res.stepsDone;
   }
   return res;
@@ -346,7 +362,7 @@ bool Simulation::Impl::guardCheck(std::string& why) {
   // copy of the state as the rollback point when all is well.
   const double t = s.time();
   const double win = p.guard.energyJumpWindow;
-  if (t - s.guardTime < win / 8.0) return true;
+  if (!guardCheckDue(t)) return true;
   double e = 0;
   for (int i = 0; i < s.n; ++i) {
     const double v1 = s.X[1][i], v2 = s.Z[1][i];

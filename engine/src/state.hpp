@@ -44,7 +44,8 @@ struct DynamicState {
   std::int64_t lastClusterCheck = -1;
   double guardTime = 0, guardEnergy = 0;    // E_tr at the start of the current guard window
   std::mt19937_64 rng;                      // bed rebuilds
-  double time() const { return timeBase + static_cast<double>(step - stepBase) * dt; }
+  double time() const { return timeAt(step); }
+  double timeAt(std::int64_t k) const { return timeBase + static_cast<double>(k - stepBase) * dt; }
 };
 
 /// Per-particle constants (derived from parameters and radii; not evolving).
@@ -123,11 +124,15 @@ struct Simulation::Impl {
   void computeForces(const std::function<void(std::size_t, std::size_t)>* tail = nullptr);
   // clusters.cpp
   void updateClusters(bool force);
+  /// Whether updateClusters(false) at step k would check the pairs (it reads the positions then).
+  bool clusterCheckDue(std::int64_t k) const;
   void recomputeClusterSummary();
   // stability.cpp
   Stability stability() const;
   // guard
   bool guardCheck(std::string& why);
+  /// Whether guardCheck at time t would test the energy (it reads the velocities then).
+  bool guardCheckDue(double t) const { return t - s.guardTime >= p.guard.energyJumpWindow / 8.0; }
   void resolveOverlaps(double allowed);
 };
 
