@@ -90,6 +90,11 @@ inline bool bigContact(const detail::ContactLaw& law, double dx, double dz, doub
 }
 
 // Phase 2 for the disks of chunk ch (each disk writes only its own entries, so chunks are independent).
+// Every disk's sum runs in one fixed order: gravity, its own slots (ascending), its fixed-disk slots, the very
+// large fixed disks, then the reactions of the slots where it is the partner (ascending owner). The sums are
+// flat passes over the chunk's slot ranges, adding into the disk's entry: slots are sorted by owner and
+// incoming entries by partner, then owner, so each disk receives its terms in exactly that order, without a
+// short, unpredictable loop per disk (whose exits cost more than the additions).
 // Adds the very large fixed disks' contacts to `sums`.
 void gatherChunk(Simulation::Impl& m, const detail::ContactLaw& law, int ch, Sums& sums) {
   const auto& s = m.s;
@@ -102,49 +107,51 @@ void gatherChunk(Simulation::Impl& m, const detail::ContactLaw& law, int ch, Sum
   const double* __restrict bfx = m.slotF.fx.data();
   const double* __restrict bfz = m.slotF.fz.data();
   const double* __restrict bti = m.slotF.ti.data();
-  const std::uint32_t* __restrict mStart = m.nbMobile.start.data();
-  const std::uint32_t* __restrict bStart = m.nbFixed.start.data();
-  const std::uint32_t* __restrict inStart = m.nbIncoming.start.data();
+  const std::uint32_t* __restrict mOwner = m.mobileOwner.data();
+  const std::uint32_t* __restrict bOwner = m.fixedOwner.data();
+  const std::uint32_t* __restrict inRow = m.incomingRow.data();
   const std::uint32_t* __restrict inItems = m.nbIncoming.items.data();
   double* __restrict fx = m.fx.data();
   double* __restrict fz = m.fz.data();
   double* __restrict tq = m.tq.data();
   const double gx = c.gx, gz = c.gz, L = s.length, hL = 0.5 * s.length;
-  const bool anyBig = !m.bigFixed.empty();
-  const int i1 = std::min(s.n, (ch + 1) * kChunk);
-  for (int i = ch * kChunk; i < i1; ++i) {
-    double fxi = mass[i] * gx, fzi = mass[i] * gz, ti = 0.0;
-    for (std::uint32_t k = mStart[i]; k < mStart[i + 1]; ++k) {
-      fxi += mfx[k];
-      fzi += mfz[k];
-      ti += mti[k];
-    }
-    for (std::uint32_t k = bStart[i]; k < bStart[i + 1]; ++k) {
-      fxi += bfx[k];
-      fzi += bfz[k];
-      ti += bti[k];
-    }
-    if (anyBig) {
+  const int i0 = ch * kChunk, i1 = std::min(s.n, (ch + 1) * kChunk);
+  for (int i = i0; i < i1; ++i) {
+    fx[i] = mass[i] * gx;
+    fz[i] = mass[i] * gz;
+    tq[i] = 0.0;
+  }
+  for (std::uint32_t k = m.nbMobile.start[i0], e = m.nbMobile.start[i1]; k < e; ++k) {
+    const std::uint32_t i = mOwner[k];
+    fx[i] += mfx[k];
+    fz[i] += mfz[k];
+    tq[i] += mti[k];
+  }
+  for (std::uint32_t k = m.nbFixed.start[i0], e = m.nbFixed.start[i1]; k < e; ++k) {
+    const std::uint32_t i = bOwner[k];
+    fx[i] += bfx[k];
+    fz[i] += bfz[k];
+    tq[i] += bti[k];
+  }
+  if (!m.bigFixed.empty()) {
+    for (int i = i0; i < i1; ++i) {
       const double xi = s.X[0][i], zi = s.Z[0][i];
       for (const std::uint32_t j : m.bigFixed) {
         double fxo, fzo, tio;
-        if (bigContact(law, minImage(xi - s.fixX[j], L, hL), zi - s.fixZ[j], m.vx[i], m.vz[i],
-                                            m.om[i], c.radius[i], s.fixR[j], c.meffBed[i], fxo, fzo, tio, sums)) {
-          fxi += fxo;
-          fzi += fzo;
-          ti += tio;
+        if (bigContact(law, minImage(xi - s.fixX[j], L, hL), zi - s.fixZ[j], m.vx[i], m.vz[i], m.om[i],
+                       c.radius[i], s.fixR[j], c.meffBed[i], fxo, fzo, tio, sums)) {
+          fx[i] += fxo;
+          fz[i] += fzo;
+          tq[i] += tio;
         }
       }
     }
-    for (std::uint32_t q = inStart[i]; q < inStart[i + 1]; ++q) {
-      const std::uint32_t k = inItems[q];
-      fxi -= mfx[k];
-      fzi -= mfz[k];
-      ti += mtj[k];
-    }
-    fx[i] = fxi;
-    fz[i] = fzi;
-    tq[i] = ti;
+  }
+  for (std::uint32_t q = m.nbIncoming.start[i0], e = m.nbIncoming.start[i1]; q < e; ++q) {
+    const std::uint32_t j = inRow[q], k = inItems[q];
+    fx[j] -= mfx[k];
+    fz[j] -= mfz[k];
+    tq[j] += mtj[k];
   }
 }
 

@@ -76,6 +76,7 @@ struct Simulation::Impl {
   detail::PairRows nbIncoming;                  // per disk j: slots k of pairs (i < j, j), ascending i
   std::vector<std::uint32_t> mobileOwner;       // per slot of nbMobile: its row i
   std::vector<std::uint32_t> fixedOwner;        // per slot of nbFixed: its row i
+  std::vector<std::uint32_t> incomingRow;       // per entry of nbIncoming: its row (the partner j)
   struct SlotArrays {                           // per slot: phase 1 of the force pass (contact_slots.hpp)
     std::vector<double> fx, fz, ti, tj, diss;
   };
