@@ -37,10 +37,14 @@ struct SetLive { gran::ContactParams contact; gran::ClusterParams cluster; };
 struct SetProfileWindow { double seconds; };
 /// Runs arbitrary code on the sim thread between batches (exports, checkpoints).
 struct Call { std::function<void(gran::Simulation*)> fn; };
+/// Installs (empty fn: removes) a step observer: fn(sim) runs on the sim thread when installed and after
+/// every batch, and returns how many steps may pass before it must run again (>= 1); batches are cut there,
+/// so it sees every step it asks for (the Reproduce menu's recorder). A new simulation removes it.
+struct SetObserver { std::function<std::int64_t(const gran::Simulation&)> fn; };
 }  // namespace cmd
 
 using Command = std::variant<cmd::SetAngle, cmd::SetRoughness, cmd::Pause, cmd::Resume, cmd::StepN, cmd::Reset,
                              cmd::Replace, cmd::SetSpeed, cmd::SetDt, cmd::SetLive, cmd::SetProfileWindow,
-                             cmd::Call>;
+                             cmd::Call, cmd::SetObserver>;
 
 }  // namespace ui

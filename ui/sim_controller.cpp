@@ -48,7 +48,12 @@ struct SimController::Worker {
   double stepsPerSecond = 0;
   bool dirty = true;      // something changed since the last frame
   bool sideDirty = true;  // ... since the last SideData
+  std::function<std::int64_t(const gran::Simulation&)> observer;  // cmd::SetObserver
+  std::int64_t observerDue = 0;  // the step the observer must see next
 
+  void observe() {
+    if (observer && sim) observerDue = sim->stepCount() + std::max<std::int64_t>(1, observer(*sim));
+  }
   void anchor() {
     wallAnchor = Clock::now();
     simAnchor = sim ? sim->time() : 0.0;
@@ -152,6 +157,7 @@ void SimController::run(std::stop_token st) {
                               Qt::QueuedConnection);
   };
   auto replaced = [&] {
+    w.observer = nullptr;  // it belonged to the previous run
     w.status.clear();
     w.pendingSteps = 0;
     w.stepsAtLastFrame = w.sim->stepCount();
@@ -214,6 +220,9 @@ void SimController::run(std::stop_token st) {
               } else if constexpr (std::is_same_v<T, cmd::SetLive>) {
                 const auto& p = w.sim->params();
                 w.sim->setLiveParams(x.contact, x.cluster, p.guard, p.profile);
+              } else if constexpr (std::is_same_v<T, cmd::SetObserver>) {
+                w.observer = std::move(x.fn);
+                w.observe();
               } else if constexpr (std::is_same_v<T, cmd::SetProfileWindow>) {
                 const auto& p = w.sim->params();
                 gran::ProfileParams pp = p.profile;
@@ -261,6 +270,7 @@ void SimController::run(std::stop_token st) {
       if (w.pendingSteps > 0) n = std::min(n, w.pendingSteps);
       const std::int64_t s0 = w.sim->stepCount();
       n = std::min({n, w.energy.stepsToNext(s0), w.profile.stepsToNext(s0)});
+      if (w.observer) n = std::min(n, std::max<std::int64_t>(1, w.observerDue - s0));
       if (n > 0) {
         const auto t0 = Clock::now();
         const gran::StepResult r = w.sim->step(n);
@@ -275,6 +285,12 @@ void SimController::run(std::stop_token st) {
           w.sideDirty = true;
         }
         w.profile.sample(*w.sim);
+        try {
+          w.observe();
+        } catch (const std::exception& e) {
+          w.observer = nullptr;
+          fail(e.what());
+        }
         w.dirty = true;
         if (!r.ok) {
           w.status = r.message;

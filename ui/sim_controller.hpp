@@ -61,6 +61,8 @@ public:
   void setTimeStep(double dt, bool allowUnstable) { post(cmd::SetDt{dt, allowUnstable}); }
   void setLiveParams(const gran::ContactParams& c, const gran::ClusterParams& cl) { post(cmd::SetLive{c, cl}); }
   void setProfileWindow(double seconds) { post(cmd::SetProfileWindow{seconds}); }
+  /// See cmd::SetObserver.
+  void setObserver(std::function<std::int64_t(const gran::Simulation&)> fn) { post(cmd::SetObserver{std::move(fn)}); }
   void replaceSimulation(gran::Simulation sim, const std::string& name);
   /// Runs fn(sim) on the sim thread between batches. The future is broken if there is no simulation.
   template <class R>

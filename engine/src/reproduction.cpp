@@ -4,6 +4,8 @@
 #include "gran/reproduction.hpp"
 #include "text_format.hpp"
 
+#include "gran/figure_run.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -44,7 +46,7 @@ std::string figName(int n) {
   return b;
 }
 
-double quickFactor(const Options& o) { return o.quick ? 0.25 : 1.0; }
+double quickFactor(const Options& o) { return (o.quick ? 0.25 : 1.0) * o.timeScale; }
 
 void say(const Options& o, const std::string& s) {
   if (o.log) o.log(s);
@@ -200,6 +202,8 @@ const FigureInfo& figure(int number) {
 }
 
 SimParams scenarioParams(ScenarioId id, const Options& opt) {
+  if (!(opt.timeScale > 0 && opt.timeScale <= 1))
+    throw ValidationError("reproduction time scale " + fmt(opt.timeScale) + ": must be in (0, 1]");
   SimParams p = preset(scenario(id).preset);
   if (opt.radius) p.radius = *opt.radius;
   if (opt.dt) p.dt = *opt.dt;
@@ -236,6 +240,8 @@ criteria::EnergySeries series(const std::vector<EnergySample>& rows) {
   }
   return e;
 }
+
+}  // namespace
 
 void evaluate(ScenarioRun& run, const Options& opt, const ScenarioRun* smoothRef) {
   const double f = quickFactor(opt);
@@ -324,112 +330,47 @@ void evaluate(ScenarioRun& run, const Options& opt, const ScenarioRun* smoothRef
     }
 }
 
-}  // namespace
-
 ScenarioRun runScenario(ScenarioId id, const Options& opt, const ScenarioRun* smoothRef) {
-  ScenarioRun run;
-  run.info = scenario(id);
-  run.params = scenarioParams(id, opt);
-  const SimParams& p = run.params;
+  const ScenarioInfo& info = scenario(id);
+  const SimParams p = scenarioParams(id, opt);
   Simulation sim(p);
-  run.warnings = sim.warnings();
-  for (const auto& w : run.warnings) say(opt, run.info.key + ": warning: " + w);
+  const std::vector<std::string> warnings = sim.warnings();
+  for (const auto& w : warnings) say(opt, info.key + ": warning: " + w);
   const double dt = p.dt;
   const double duration = scenarioDuration(id, opt);
-  const std::int64_t end = std::llround(duration / dt);
-  const std::int64_t energyEvery = std::max<std::int64_t>(1, std::llround(opt.energyInterval / dt));
-  const std::int64_t sampleEvery = std::max<std::int64_t>(1, std::llround(p.profile.sampleInterval / dt));
-  const std::int64_t half = std::llround(0.5 * p.profile.window / dt);
-  struct Win {
-    double t;
-    std::int64_t centre, begin, end;
-    ProfileAccumulator acc;
-  };
-  std::vector<Win> wins;
-  for (double t : scenarioSnapshotTimes(id, opt)) {
-    const std::int64_t c = std::llround(t / dt);
-    wins.push_back({t, c, std::max<std::int64_t>(0, c - half), std::min(end, c + half), ProfileAccumulator(p.profile.binWidth * p.radius)});
-  }
-  auto sampleEnergy = [&] {
-    const Energies en = sim.energies();
-    const auto& cl = sim.clusters();
-    run.energy.push_back({sim.stepCount(), sim.time(), en.translational, en.rotational, en.potential, en.elastic,
-                          en.dissipated, cl.count, cl.largest, cl.fraction});
-  };
-  auto atEvents = [&] {
-    const std::int64_t s = sim.stepCount();
-    for (auto& w : wins) {
-      if (s >= w.begin && s <= w.end && (s - w.begin) % sampleEvery == 0) w.acc.add(sim);
-      if (s == w.centre) {
-        SnapshotData d;
-        const ParticleData pd = sim.particles();
-        const auto& cl = sim.clusters();
-        d.snap.time = sim.time();
-        d.snap.radius = p.radius;
-        d.snap.length = sim.length();
-        d.snap.x = pd.x;
-        d.snap.z = pd.z;
-        d.snap.vx = pd.vx;
-        d.snap.vz = pd.vz;
-        d.snap.clusterId.assign(pd.x.size(), -1);
-        for (std::size_t i = 0; i < pd.x.size() && i < cl.clusterId.size(); ++i) d.snap.clusterId[i] = cl.clusterId[i];
-        d.omega = pd.omega;
-        d.radius = pd.radius;
-        d.bed = sim.fixedDisks();
-        d.meta = provenance(sim, run.info.preset + " (reproduction, " + opt.label + ")");
-        run.snapshots[w.t] = std::move(d);
-      }
-    }
-  };
-  sampleEnergy();
-  atEvents();
-  say(opt, run.info.key + ": " + run.info.title + ", R = " + fmt(p.radius) + " m, dt = " + fmt(dt) + " s, " +
+  Recorder rec(id, opt, p);  // the same recording as the GUI's Reproduce menu (figure_run.hpp)
+  const std::int64_t end = rec.endStep();
+  say(opt, info.key + ": " + info.title + ", R = " + fmt(p.radius) + " m, dt = " + fmt(dt) + " s, " +
                fmt(duration) + " s simulated (" + std::to_string(end) + " steps), dt/dt_max = " +
                fmt(sim.stability().ratio, 3));
   const auto t0 = std::chrono::steady_clock::now();
   auto last = t0;
-  while (sim.stepCount() < end) {
-    const std::int64_t s = sim.stepCount();
-    std::int64_t next = std::min(end, (s / energyEvery + 1) * energyEvery);
-    for (const auto& w : wins) {
-      if (s < w.begin) next = std::min(next, w.begin);
-      else if (s < w.end) next = std::min(next, w.begin + ((s - w.begin) / sampleEvery + 1) * sampleEvery);
-      if (s < w.centre) next = std::min(next, w.centre);
-    }
-    const StepResult r = sim.step(next - s);
-    run.steps += r.stepsDone;
-    if (!r.ok) {
-      run.ok = false;
-      run.message = r.message;
-      say(opt, run.info.key + ": the run blew up at t = " + fmt(sim.time()) + " s: " + r.message);
-      break;
-    }
-    if (sim.stepCount() % energyEvery == 0 || sim.stepCount() == end) sampleEnergy();
-    atEvents();
+  const StepResult r = rec.run(sim, end, [&](const Simulation& s) {
     const auto now = std::chrono::steady_clock::now();
     if (now - last > std::chrono::seconds(3)) {
       last = now;
       const double wall = std::chrono::duration<double>(now - t0).count();
-      const double rate = run.steps / std::max(wall, 1e-9);
+      const double rate = rec.stepsRun() / std::max(wall, 1e-9);
       char b[200];
       std::snprintf(b, sizeof b, "%s: t = %7.2f / %.0f s  %5.1f%%  %8.0f steps/s  ETA %4.0f s  E_tr = %.4g J  largest cluster %d",
-                    run.info.key.c_str(), sim.time(), duration, 100.0 * sim.stepCount() / end, rate,
-                    (end - sim.stepCount()) / std::max(rate, 1.0), sim.energies().translational, sim.clusters().largest);
+                    info.key.c_str(), s.time(), duration, 100.0 * s.stepCount() / end, rate,
+                    (end - s.stepCount()) / std::max(rate, 1.0), s.energies().translational, s.clusters().largest);
       say(opt, b);
     }
-  }
-  run.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  run.tEnd = sim.time();
-  run.dtOverDtMax = sim.stability().ratio;
-  run.meta = provenance(sim, run.info.preset + " (reproduction, " + opt.label + ")");
+    return true;
+  });
+  if (!r.ok) say(opt, info.key + ": the run blew up at t = " + fmt(sim.time()) + " s: " + r.message);
+  const double wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ScenarioRun run = rec.finish(sim, r.ok);
+  run.ok = r.ok;
+  run.message = r.message;
+  run.warnings = warnings;
+  run.steps = rec.stepsRun();
+  run.wallSeconds = wallSeconds;
   if (!run.ok) run.meta.emplace_back("stopped", run.message);
-  for (auto& w : wins) {
-    auto it = run.snapshots.find(w.t);
-    if (it != run.snapshots.end() && w.acc.samples() > 0) it->second.profile = w.acc.average();
-  }
   say(opt, run.info.key + ": done, " + std::to_string(run.steps) + " steps in " + fixed(run.wallSeconds, 1) + " s");
   evaluate(run, opt, smoothRef);
-  for (const auto& r : run.results) say(opt, "  " + r.id + " " + criteria::toString(r.verdict) + ": " + r.reason);
+  for (const auto& res : run.results) say(opt, "  " + res.id + " " + criteria::toString(res.verdict) + ": " + res.reason);
   return run;
 }
 

@@ -2,8 +2,8 @@
 // Reproduction of Poeschel 1992, Figs. 3-17 (docs/REPRODUCTION.md): the figure table, the three scenario
 // runs behind them (smooth 20 deg -> Figs. 3-11, rough 20 deg -> 12-16, 10 deg -> 17), the computed criteria
 // of physics.md §5, and per figure a CSV (with provenance) and a picture (SVG written here, PNG converted with
-// rsvg-convert when it is installed). Qt-free. Used by `chute-cli reproduce`; a GUI "Reproduce" menu needs
-// only figures(), scenarioParams() and scenarioDuration().
+// rsvg-convert when it is installed). Qt-free. Used by `chute-cli reproduce`; the GUI's "Reproduce" menu
+// drives the same recording and evaluation through figure_run.hpp.
 #pragma once
 
 #include <cstdint>
@@ -58,6 +58,7 @@ struct Options {
   std::optional<Scheme> scheme;
   bool allowUnstableDt = false;
   bool quick = false;      ///< all times x 1/4: a pipeline check, verdicts not meaningful
+  double timeScale = 1.0;  ///< all times x this, on top of quick, in (0, 1]: for tests of the pipeline
   bool images = true;      ///< write SVG (and PNG when rsvg-convert exists)
   std::string label = "baseline";  ///< name of this variant in criteria.json
   double energyInterval = 0.1;     ///< sampling of the energy series [s]
@@ -101,6 +102,9 @@ struct ScenarioRun {
 /// Runs one scenario (with the snapshots its figures need) and evaluates its criteria.
 /// `smoothRef`, if given, is the smooth run (for the rough-bed density comparison of Fig. 14).
 ScenarioRun runScenario(ScenarioId id, const Options& opt, const ScenarioRun* smoothRef = nullptr);
+/// Fills run.results with the criteria of its scenario from the data it holds (what runScenario() does at
+/// its end; a run that blew up gets "n/a" with the reason). `smoothRef` as for runScenario().
+void evaluate(ScenarioRun& run, const Options& opt, const ScenarioRun* smoothRef = nullptr);
 
 /// Writes the files of one figure from its scenario's run; returns the paths written.
 std::vector<std::string> writeFigure(const FigureInfo& fig, const ScenarioRun& run, const Options& opt);
