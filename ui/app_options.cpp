@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "gran/presets.hpp"
+#include "gran/reproduction.hpp"
 
 namespace ui {
 
@@ -30,7 +31,11 @@ std::optional<AppOptions> parseAppOptions(const QStringList& args, int* exitCode
   QCommandLineOption tilted("tilted", "Draw the chute tilted by its angle.");
   QCommandLineOption paused("paused", "Start paused.");
   QCommandLineOption size("size", "Window size WIDTHxHEIGHT (e.g. 1400x900).", "WxH");
-  p.addOptions({nOpt, measure, preset, scenario, checkpoint, seed, steps, shot, theme, color, tilted, paused, size});
+  QCommandLineOption reproduce("reproduce", "Run figure N (3..17) of the paper, as Reproduce > Fig. N does (with "
+                                            "--screenshot: saved when its run is done).", "N");
+  QCommandLineOption quick("quick", "With --reproduce: all times x 1/4 (a pipeline check; verdicts not meaningful).");
+  p.addOptions({nOpt, measure, preset, scenario, checkpoint, seed, steps, shot, theme, color, tilted, paused, size,
+                reproduce, quick});
   p.addPositionalArgument("scenario.json", "Scenario file to open (same as --scenario).", "[scenario.json]");
   auto fail = [&](const QString& msg) -> std::optional<AppOptions> {
     std::fprintf(stderr, "chute-gui: %s\n", qPrintable(msg));
@@ -95,6 +100,16 @@ std::optional<AppOptions> parseAppOptions(const QStringList& args, int* exitCode
     if (w < 200 || h < 150) return fail("--size expects WIDTHxHEIGHT, at least 200x150");
     o.size = QSize(w, h);
   }
+  if (p.isSet(reproduce)) {
+    o.reproduce = p.value(reproduce).toInt(&ok);
+    const auto& figs = gran::repro::figures();
+    if (!ok || o.reproduce < figs.front().number || o.reproduce > figs.back().number)
+      return fail(QString("--reproduce expects one of the paper's figures with data, %1..%2")
+                      .arg(figs.front().number)
+                      .arg(figs.back().number));
+  }
+  o.quick = p.isSet(quick);
+  if (o.quick && o.reproduce == 0) return fail("--quick is only used with --reproduce N");
   return o;
 }
 

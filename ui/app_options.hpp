@@ -26,6 +26,8 @@ struct AppOptions {
   bool tilted = false;
   bool paused = false;
   QSize size;               ///< window size for screenshots
+  int reproduce = 0;        ///< > 0: run this figure of the paper (3..17) as Reproduce ▸ Fig. N does
+  bool quick = false;       ///< with reproduce: all times x 1/4
 };
 
 /// Parses argv (after QApplication exists). On --help/--version or an error prints and returns nullopt with

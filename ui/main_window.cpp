@@ -39,6 +39,8 @@
 #include "gran/scenario.hpp"
 #include "ui/charts_panel.hpp"
 #include "ui/control_panel.hpp"
+#include "ui/figure_runner.hpp"
+#include "ui/reproduce_menu.hpp"
 #include "ui/sim_controller.hpp"
 #include "ui/snapshot_export.hpp"
 #include "ui/viewport_widget.hpp"
@@ -150,6 +152,10 @@ MainWindow::MainWindow(const AppOptions& options, QWidget* parent)
   }
   if (!options.theme.isEmpty()) setTheme(themeFromString(options.theme));
   if (options.size.isValid()) resize(options.size);
+  if (options.reproduce > 0) {
+    m_reproduceMenu->quickAction()->setChecked(options.quick);
+    startFigure(options.reproduce);
+  }
   if (!options.screenshot.isEmpty()) startScript(std::max<std::int64_t>(0, options.steps), options.screenshot);
   else if (options.measure > 0) startMeasure(options.measure);
 
@@ -451,6 +457,8 @@ void MainWindow::buildMenus() {
     statusBar()->showMessage("View copied to the clipboard", 3000);
   }));
 
+  buildReproduce();  // the Reproduce menu and the Figure dock: main_window_reproduce.cpp
+
   QMenu* help = menuBar()->addMenu("&Help");
   help->addAction(act("&User guide", QKeySequence::HelpContents, [this] {
     QFile f(":/chute/GUI.md");
@@ -743,7 +751,7 @@ void MainWindow::startScript(std::int64_t steps, const QString& path) {
   connect(m_controller.get(), &SimController::blowUp, this, [blown] { *blown = true; });
   connect(poll, &QTimer::timeout, this, [this, poll, steps, path, blown] {
     auto f = m_viewport->shownFrame();
-    const bool done = f && (f->step >= steps || *blown) && !m_controller->isRunning();
+    const bool done = f && (f->step >= steps || *blown) && !m_controller->isRunning() && !m_figureRunner->busy();
     if (!done) return;
     poll->stop();
     m_charts->refresh();

@@ -24,8 +24,12 @@ namespace ui {
 
 class ChartsPanel;
 class ControlPanel;
+class FigurePanel;
+class FigureRunner;
+class ReproduceMenu;
 class SimController;
 class ViewportWidget;
+struct FigureOutcome;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -37,6 +41,11 @@ public:
   ViewportWidget* viewport() const { return m_viewport; }
   ChartsPanel* charts() const { return m_charts; }
   ControlPanel* controls() const { return m_controls; }
+  FigureRunner* figureRunner() const { return m_figureRunner; }
+  FigurePanel* figurePanel() const { return m_figurePanel; }
+  ReproduceMenu* reproduceMenu() const { return m_reproduceMenu; }
+  /// Runs one of the paper's figures, as its Reproduce menu entry does (main_window_reproduce.cpp).
+  void startFigure(int number);
   const Exporter& exporter() const { return *m_exporter; }
   /// Loads a scenario file; returns an error message or empty.
   QString openScenario(const QString& path);
@@ -65,6 +74,8 @@ private:
   void startScript(std::int64_t steps, const QString& path);
   void startMeasure(double seconds);
   void applyViewStyle();
+  void buildReproduce();
+  void figureFinished(const FigureOutcome& o);
   QString askSave(const QString& title, const QString& filter, const QString& suffix);
   QAction* act(const QString& text, const QKeySequence& key, std::function<void()> fn, const QString& tip = {});
 
@@ -75,6 +86,10 @@ private:
   ControlPanel* m_controls = nullptr;
   std::unique_ptr<Exporter> m_exporter;
   QDockWidget *m_controlDock = nullptr, *m_plotDock = nullptr;
+  QDockWidget* m_figureDock = nullptr;
+  FigureRunner* m_figureRunner = nullptr;
+  FigurePanel* m_figurePanel = nullptr;
+  ReproduceMenu* m_reproduceMenu = nullptr;
   QWidget* m_banner = nullptr;
   QLabel* m_bannerText = nullptr;
   QMenu* m_recentMenu = nullptr;
