@@ -74,8 +74,8 @@ FigurePanel::FigurePanel(QWidget* parent) : QWidget(parent) {
   m_tree->setUniformRowHeights(false);
   m_tree->setAlternatingRowColors(true);
   m_tree->header()->setStretchLastSection(true);
-  m_tree->setColumnWidth(0, 140);
-  m_tree->setColumnWidth(1, 105);
+  m_tree->setColumnWidth(0, 150);
+  m_tree->setColumnWidth(1, 125);
   setMinimumWidth(360);
   m_tree->setAccessibleName("Criteria of the figure");
   v->addWidget(m_title);
@@ -105,12 +105,20 @@ void FigurePanel::showStarted(int figure, const repro::Options& options, const Q
                   .arg(rough ? "rough" : "smooth")
                   .arg(num(p.bed.roughness))
                   .arg(num(p.dt));
-  s += QString("Runs to t = %1 s (paper step %2)").arg(num(plan.viewTime, 6)).arg(std::llround(plan.viewTime * 1000));
+  const double factor = repro::scenarioDuration(fig.scenario, options) / sc.duration;
+  // The paper's step n is t = n x 1 ms; a shortened run has no paper step.
+  const QString paperStep = factor == 1 ? QString(" (paper step %1)").arg(std::llround(fig.time * 1000)) : QString();
+  if (fig.kind == repro::FigureKind::Energy)
+    s += QString("Runs the whole scenario, to t = %1 s").arg(num(plan.viewTime, 6));
+  else if (fig.kind == repro::FigureKind::Snapshot)
+    s += QString("Runs to t = %1 s%2").arg(num(plan.viewTime, 6), paperStep);
+  else
+    s += QString("Runs to t = %1 s, the end of the profile window centred on t = %2 s%3")
+             .arg(num(plan.viewTime, 6), num(fig.time * factor, 6), paperStep);
   if (plan.horizon > plan.viewTime) s += QString("; its criteria need data to t = %1 s").arg(num(plan.horizon, 6));
   if (plan.smoothReferenceHorizon > 0) s += QString("; K5d compares with the smooth-bed run's profile (run to %1 s first, "
                                                     "unless this session has it)").arg(num(plan.smoothReferenceHorizon, 6));
   m_scenario->setText(s + ".");
-  const double factor = repro::scenarioDuration(fig.scenario, options) / sc.duration;
   m_quick->setVisible(factor < 1);
   m_quick->setText(QString("Shortened run: all times \xc3\x97 %1. This checks the pipeline; the verdicts are not "
                            "meaningful (docs/REPRODUCTION.md has the full runs).").arg(num(factor)));

@@ -24,7 +24,9 @@ void MainWindow::buildReproduce() {
   m_figureDock = new QDockWidget("Figure", this);
   m_figureDock->setObjectName("FigureDock");
   m_figureDock->setWidget(m_figurePanel);
-  addDockWidget(Qt::RightDockWidgetArea, m_figureDock);
+  // A tab beside the Controls: the view keeps its width, and the controls matter little during a figure run.
+  addDockWidget(Qt::LeftDockWidgetArea, m_figureDock);
+  tabifyDockWidget(m_controlDock, m_figureDock);
   m_figureDock->hide();  // until a figure is picked (restoreState may show it again)
   m_reproduceMenu = new ReproduceMenu(m_figureRunner, this);
   menuBar()->addMenu(m_reproduceMenu);
@@ -68,7 +70,7 @@ void MainWindow::startFigure(int number) {
   const bool wasHidden = m_figureDock->isHidden();
   m_figureDock->show();
   m_figureDock->raise();
-  if (wasHidden) resizeDocks({m_figureDock}, {460}, Qt::Horizontal);  // room for the criteria table
+  if (wasHidden) resizeDocks({m_figureDock}, {440}, Qt::Horizontal);  // room for the criteria table
   statusBar()->showMessage(QString("Fig. %1: loading its scenario and running to the figure's step").arg(number), 4000);
 }
 

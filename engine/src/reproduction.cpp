@@ -922,6 +922,17 @@ void writeReport(const std::string& mainDir, const std::vector<std::string>& var
   o << "Profiles are averaged over a 1 s window centred on the snapshot time (100 samples), in bins of "
     << fmt(jnum(doc["profile_bin_width_R"])) << " R; h is the height of a disk centre above the bed-centre line. "
     << "Snapshots are instantaneous. Paper step n is t = n × 1 ms.\n\n";
+  // The app's Reproduce menu (same data, same criteria).
+  o << "## In the app\n"
+    << "\n"
+    << "`chute-gui` runs the same figures from its **Reproduce** menu (docs/GUI.md): pick a figure, and its scenario is\n"
+    << "loaded and run flat out to the figure's step; the view (snapshots: velocity sticks, bold clusters) or the\n"
+    << "matching chart shows the figure, and the Figure panel gives the paper's caption and the figure's criteria with\n"
+    << "every measured value, threshold and verdict. They are computed by the same engine code as here\n"
+    << "(`repro::Recorder`, `repro::evaluate`, `engine/include/gran/figure_run.hpp`) from the data of that run, so they\n"
+    << "are the numbers `chute-cli reproduce --figure N` prints. `chute-gui --reproduce N --screenshot shot.png` does the\n"
+    << "same from the command line (`--quick`: times x 1/4).\n"
+    << "\n";
   // Summary.
   o << "## Verdicts\n\n| Fig. | shows | criteria | verdict |\n|---|---|---|---|\n";
   for (const auto& f : doc["figures"]) {

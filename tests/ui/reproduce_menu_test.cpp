@@ -7,9 +7,12 @@
 #include <QPushButton>
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "gran/figure_run.hpp"
+#include "gran/presets.hpp"
 #include "ui/charts_panel.hpp"
 #include "ui/figure_panel.hpp"
 #include "ui/figure_runner.hpp"
@@ -58,6 +61,26 @@ private slots:
   void initTestCase() {
     QCoreApplication::setOrganizationName("chute-tests");  // never touch the user's settings
     QCoreApplication::setApplicationName("reproduce_menu_test");
+  }
+
+  void controllerObserverSeesTheStepsItAsksFor() {
+    // The hook the figure runs rest on: batches are cut where the observer asks, and a new run drops it.
+    SimController c;
+    c.start(gran::preset("smoke"), "smoke", false);
+    auto seen = std::make_shared<std::vector<std::int64_t>>();  // sim thread only, read through call()
+    c.setObserver([seen](const gran::Simulation& s) -> std::int64_t {
+      seen->push_back(s.stepCount());
+      return 37 - s.stepCount() % 37;
+    });
+    c.stepN(1000);
+    QTRY_VERIFY_WITH_TIMEOUT(!c.isRunning() && c.latestFrame() && c.latestFrame()->step == 1000, 30000);
+    const std::vector<std::int64_t> got = c.call<std::vector<std::int64_t>>([seen](gran::Simulation&) { return *seen; }).get();
+    QCOMPARE(got.front(), std::int64_t(0));  // called when installed
+    for (std::int64_t k = 37; k <= 1000; k += 37) QVERIFY2(std::count(got.begin(), got.end(), k) == 1, qPrintable(QString::number(k)));
+    c.reset();  // a new simulation: the observer is gone
+    c.stepN(200);
+    QTRY_VERIFY_WITH_TIMEOUT(!c.isRunning() && c.latestFrame() && c.latestFrame()->step == 200, 30000);
+    QCOMPARE(c.call<std::size_t>([seen](gran::Simulation&) { return seen->size(); }).get(), got.size());
   }
 
   void menuListsEveryFigureByScenario() {
