@@ -249,8 +249,13 @@ void FigureRunner::legViewReached(bool blownUp, const QString& blowUpMessage) {
   m_controller->setObserver({});
   const bool more = !blownUp && leg.horizonStep > leg.viewStep;
   // Runs on the sim thread after the observer is gone: the recorder is then ours alone.
-  m_handover = m_controller->call<Handover>([rec = m_recorder, json = m_paramsAtStart, more, blownUp](gran::Simulation& sim) {
+  m_handover = m_controller->call<Handover>([rec = m_recorder, json = m_paramsAtStart, more, blownUp,
+                                             target = leg.viewStep](gran::Simulation& sim) {
     Handover h;
+    if (!blownUp && sim.stepCount() != target) {  // Play or Step between the poll and now
+      h.error = "the run was continued past the figure's step (Play or Step); pick the figure again";
+      return h;
+    }
     if (!blownUp && gran::scenarioToJson(sim.params(), -1) != *json) {
       h.error = "the chute or model parameters were changed during the figure run; pick the figure again";
       return h;
