@@ -15,6 +15,7 @@
 #include "ui/figure_view.hpp"
 #include "ui/main_window.hpp"
 #include "ui/reproduce_menu.hpp"
+#include "ui/sim_controller.hpp"
 
 namespace ui {
 
@@ -42,6 +43,10 @@ void MainWindow::buildReproduce() {
     statusBar()->showMessage(QString("Fig. %1: %2%, %3").arg(m_figureRunner->figure()).arg(std::lround(100 * p.fraction)).arg(p.text), 2000);
   });
   connect(m_figureRunner, &FigureRunner::finished, this, &MainWindow::figureFinished);
+  connect(m_controller.get(), &SimController::simulationReplaced, this, [this] {
+    if (m_figureRunner->busy()) return;  // the figure run's own scenario
+    for (const auto& p : m_charts->plots()) p.view->setStyleSheet("");  // another run: no figure's chart now
+  });
 }
 
 void MainWindow::startFigure(int number) {
