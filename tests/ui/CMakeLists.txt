@@ -28,3 +28,5 @@ add_test(NAME gui_help COMMAND chute_gui --help)
 set_tests_properties(gui_help PROPERTIES PASS_REGULAR_EXPRESSION "--screenshot")
 add_test(NAME gui_bad_preset COMMAND chute_gui --preset no-such-preset)
 set_tests_properties(gui_bad_preset PROPERTIES WILL_FAIL TRUE)
+add_test(NAME gui_bad_figure COMMAND chute_gui --reproduce 2)  # Figs. 1 and 2 are sketches: refused, exit 2
+set_tests_properties(gui_bad_figure PROPERTIES WILL_FAIL TRUE)
