@@ -18,6 +18,7 @@ gran_ui_test(frame_to_instances_test)
 gran_ui_test(sim_controller_test)
 gran_ui_test(snapshot_export_test)
 gran_ui_test(main_window_test NEEDS_GL)
+gran_ui_test(reproduce_menu_test NEEDS_GL)
 
 # The real binary's scripted mode (needs a display, like main_window_test): run, save the window, exit 0.
 add_test(NAME gui_screenshot_smoke
@@ -27,3 +28,5 @@ add_test(NAME gui_help COMMAND chute_gui --help)
 set_tests_properties(gui_help PROPERTIES PASS_REGULAR_EXPRESSION "--screenshot")
 add_test(NAME gui_bad_preset COMMAND chute_gui --preset no-such-preset)
 set_tests_properties(gui_bad_preset PROPERTIES WILL_FAIL TRUE)
+add_test(NAME gui_bad_figure COMMAND chute_gui --reproduce 2)  # Figs. 1 and 2 are sketches: refused, exit 2
+set_tests_properties(gui_bad_figure PROPERTIES WILL_FAIL TRUE)
