@@ -6,6 +6,8 @@
 
 #include <cstddef>
 
+#include "clones.hpp"
+
 namespace gran::detail {
 
 // Gear corrector coefficients for q'' = f(q, q'), physics.md §3.2 [AT87, after Gear 1966].

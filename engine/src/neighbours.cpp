@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "clones.hpp"
 #include "state.hpp"
 
 namespace gran {
@@ -14,7 +15,7 @@ namespace {
 
 // Number of particles that moved more than sqrt(lim2) since the build; branch-free so it vectorises.
 // A moved distance is the minimum image, valid while no particle moves L/2 between builds.
-std::size_t movedCount(const double* __restrict x, const double* __restrict z, const double* __restrict rx,
+GRAN_CLONES std::size_t movedCount(const double* __restrict x, const double* __restrict z, const double* __restrict rx,
                        const double* __restrict rz, std::size_t n, double L, double lim2) {
   const double hL = 0.5 * L;
   std::size_t moved = 0;
@@ -33,9 +34,13 @@ std::size_t movedCount(const double* __restrict x, const double* __restrict z, c
 
 bool Simulation::Impl::needsRebuild() const {
   if (!listValid) return true;
+  return movedIn(0, static_cast<std::size_t>(s.n)) > 0;
+}
+
+std::size_t Simulation::Impl::movedIn(std::size_t b, std::size_t e) const {
   const double half = 0.5 * p.skin * p.radius;
-  return movedCount(s.X[0].data(), s.Z[0].data(), s.refX.data(), s.refZ.data(), static_cast<std::size_t>(s.n),
-                    s.length, half * half) > 0;
+  return movedCount(s.X[0].data() + b, s.Z[0].data() + b, s.refX.data() + b, s.refZ.data() + b, e - b, s.length,
+                    half * half);
 }
 
 void Simulation::Impl::rebuildNeighbours(bool fromReference) {
@@ -67,7 +72,7 @@ void Simulation::Impl::rebuildNeighbours(bool fromReference) {
   grid.build(allX.data(), allZ.data(), allX.size(), L, cell);
 
   pairScratch.clear();
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> fixedPairs;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> fixedPairs, clusterPairs;
   const auto un = static_cast<std::uint32_t>(n);
   grid.forEachCandidate([&](std::uint32_t a, std::uint32_t b) {
     if (a >= un && b >= un) return;  // bed-bed pairs never interact
@@ -75,26 +80,43 @@ void Simulation::Impl::rebuildNeighbours(bool fromReference) {
     const double ra = c.radius[a];
     const double rb = b < un ? c.radius[b] : s.fixR[gridFixed[b - un]];
     const double dx = minImage(allX[a] - allX[b], L, hL), dz = allZ[a] - allZ[b];
-    // Mobile pairs are listed out to the cluster distance as well, so the cluster check can use the rows.
-    const double reach = b < un ? std::max(ra + rb, clusterReach * (ra + rb)) : ra + rb;
-    const double cut = reach + skinAbs;
-    if (dx * dx + dz * dz >= cut * cut) return;
-    if (b < un)
-      pairScratch.emplace_back(a, b);
-    else
-      fixedPairs.emplace_back(a, gridFixed[b - un]);
+    // Pairs that can touch before the next rebuild go to the force rows; mobile pairs beyond that but within
+    // the cluster distance go to the cluster rows only (the force pass would evaluate them for nothing).
+    const double d2 = dx * dx + dz * dz;
+    const double contactCut = ra + rb + skinAbs;
+    if (d2 < contactCut * contactCut) {
+      if (b < un)
+        pairScratch.emplace_back(a, b);
+      else
+        fixedPairs.emplace_back(a, gridFixed[b - un]);
+      return;
+    }
+    const double clusterCut = clusterReach * (ra + rb) + skinAbs;
+    if (b < un && d2 < clusterCut * clusterCut) clusterPairs.emplace_back(a, b);
   });
   nbMobile.assign(static_cast<std::size_t>(n), pairScratch);
   // Partners in ascending order: deterministic, cache-friendlier, and the cluster keys come out sorted.
   for (int i = 0; i < n; ++i)
     std::sort(nbMobile.items.begin() + nbMobile.start[i], nbMobile.items.begin() + nbMobile.start[i + 1]);
   nbFixed.assign(static_cast<std::size_t>(n), fixedPairs);
+  nbCluster.assign(static_cast<std::size_t>(n), clusterPairs);
+  for (int i = 0; i < n; ++i)
+    std::sort(nbCluster.items.begin() + nbCluster.start[i], nbCluster.items.begin() + nbCluster.start[i + 1]);
+  // Owners per slot, for the force pass's loop over slots.
+  auto owners = [n](const detail::PairRows& rows, std::vector<std::uint32_t>& out) {
+    out.resize(rows.items.size());
+    for (int i = 0; i < n; ++i)
+      for (std::uint32_t k = rows.start[i]; k < rows.start[i + 1]; ++k) out[k] = static_cast<std::uint32_t>(i);
+  };
+  owners(nbMobile, mobileOwner);
+  owners(nbFixed, fixedOwner);
   // Incoming slots: for each partner j, the slots k of pairs (i, j) in ascending i (rows are visited in order).
   std::vector<std::pair<std::uint32_t, std::uint32_t>> incoming;
   incoming.reserve(nbMobile.items.size());
   for (int i = 0; i < n; ++i)
     for (std::uint32_t k = nbMobile.start[i]; k < nbMobile.start[i + 1]; ++k) incoming.emplace_back(nbMobile.items[k], k);
   nbIncoming.assign(static_cast<std::size_t>(n), incoming);
+  owners(nbIncoming, incomingRow);
   listValid = true;
 }
 

@@ -12,6 +12,7 @@
 #include "parallel.hpp"
 #include "rng.hpp"
 #include "state.hpp"
+#include "wrap.hpp"
 
 namespace gran {
 
@@ -231,9 +232,16 @@ StepResult Simulation::step(std::int64_t count) {
   auto& s = m.s;
   StepResult res;
   const auto n = static_cast<std::size_t>(s.n);
+  // Per-chunk results of the parallel phases, reduced in chunk order (moved counts and finite checks only).
+  const std::size_t chunk = Impl::kForceChunk;
+  const std::size_t chunks = (n + chunk - 1) / chunk;
+  std::vector<std::size_t> moved(chunks);
+  std::vector<std::size_t> nonFinite(chunks);
+  bool predicted = false;  // the state is already predicted for the coming step (fused into the last corrector)
   for (std::int64_t k = 0; k < count; ++k) {
     const double dt = s.dt, invDt = 1.0 / dt, h2 = 0.5 * dt * dt;
     const bool verlet = m.p.scheme == Scheme::VelocityVerlet;
+    const bool pec2 = m.p.scheme == Scheme::Gear6PEC2;
     detail::ThreadPool* pool = m.pool.get(m.p.threads);
     // The three coordinate families on a sub-range [b, e) of the disks (element-wise, so any split gives
     // the same numbers).
@@ -251,43 +259,61 @@ StepResult Simulation::step(std::int64_t count) {
       op(fz);
       op(fw);
     };
-    auto forAll = [&](auto&& op) {
-      detail::forChunks(pool, n, [&](std::size_t b, std::size_t e) { families(b, e, op); });
+    // Predictor, fused with the neighbour-list check of its chunk (one pass, no serial sweep). After a step
+    // whose corrector already predicted this one (below), only the list check is left.
+    auto predictChunk = [&](std::size_t b, std::size_t e, bool listValid) {
+      if (verlet)
+        families(b, e, [&](auto& f) { detail::verletFirst(f, invDt); });
+      else
+        families(b, e, [&](auto& f) { detail::gearPredict(f, invDt); });
+      moved[b / chunk] = listValid ? m.movedIn(b, e) : 0;
     };
-    if (verlet)
-      forAll([&](auto& f) { detail::verletFirst(f, invDt); });
-    else
-      forAll([&](auto& f) { detail::gearPredict(f, invDt); });
-    if (m.needsRebuild()) m.rebuildNeighbours(false);
-    m.computeForces();
-    if (verlet) {
-      forAll([&](auto& f) { detail::verletSecond(f, h2, invDt); });
-    } else {
-      forAll([&](auto& f) { detail::gearCorrect(f, h2, invDt); });
-      if (m.p.scheme == Scheme::Gear6PEC2) {
-        // Second corrector pass: forces at the corrected state (not the paper's scheme).
-        m.computeForces();
-        forAll([&](auto& f) { detail::gearCorrect(f, h2, invDt); });
-      }
+    if (!predicted) {
+      const bool listValid = m.listValid;
+      detail::runChunks(pool, static_cast<int>(chunks), [&](int c) {
+        const std::size_t b = c * chunk;
+        predictChunk(b, std::min(n, b + chunk), listValid);
+      });
     }
+    predicted = false;
+    std::size_t movedTotal = 0;
+    for (const std::size_t v : moved) movedTotal += v;
+    if (!m.listValid || movedTotal > 0) m.rebuildNeighbours(false);
+    // Each chunk's corrector runs as soon as its forces are complete; the last pass also wraps x into [0, L)
+    // (derivatives are unaffected) and checks for non-finite values. When nothing between this step and the
+    // next reads the state (not the batch's last step, no cluster check, no energy guard test), the chunk
+    // also predicts the next step while its data are in cache: the state is read and written once per step
+    // instead of twice, and the arithmetic and its order are the same as predicting at the next step's start.
+    const std::int64_t after = s.step + 1;
+    const bool fuse = k + 1 < count && !m.clusterCheckDue(after) && !m.guardCheckDue(s.timeAt(after));
+    const bool listValidNext = true;  // the rows are valid after this step (rebuilt above if needed)
+    const double L = s.length;
+    auto wrapAndCheck = [&](std::size_t b, std::size_t e) {
+      nonFinite[b / chunk] = detail::countNonFinite(s.X[0].data() + b, s.Z[0].data() + b, s.W[1].data() + b, e - b);
+      detail::wrapPeriodic(s.X[0].data() + b, s.wraps.data() + b, e - b, L);
+    };
+    const std::function<void(std::size_t, std::size_t)> correctLast = [&](std::size_t b, std::size_t e) {
+      if (verlet)
+        families(b, e, [&](auto& f) { detail::verletSecond(f, h2, invDt); });
+      else
+        families(b, e, [&](auto& f) { detail::gearCorrect(f, h2, invDt); });
+      wrapAndCheck(b, e);
+      if (fuse) predictChunk(b, e, listValidNext);
+    };
+    if (pec2) {
+      // First corrector pass, then forces at the corrected state and the second pass (not the paper's scheme).
+      const std::function<void(std::size_t, std::size_t)> correctFirst = [&](std::size_t b, std::size_t e) {
+        families(b, e, [&](auto& f) { detail::gearCorrect(f, h2, invDt); });
+      };
+      m.computeForces(&correctFirst);
+    }
+    m.computeForces(&correctLast);
     s.dissipated += m.dissPower * dt;
     ++s.step;
-    // Wrap x into [0, L) (derivatives are unaffected) and watch for non-finite values.
-    const double L = s.length;
-    double sum = 0;
-    double* __restrict x = s.X[0].data();
-    for (std::size_t i = 0; i < n; ++i) {
-      const double xi = x[i];
-      sum += xi + s.Z[0][i] + s.W[1][i];
-      if (xi < 0.0 || xi >= L) {
-        const double w = std::floor(xi / L);
-        x[i] = xi - w * L;
-        if (x[i] >= L) x[i] -= L;
-        s.wraps[i] += static_cast<std::int32_t>(w);
-      }
-    }
+    std::size_t bad = 0;
+    for (const std::size_t v : nonFinite) bad += v;
     std::string why;
-    if (!std::isfinite(sum)) {
+    if (bad > 0) {
       why = "non-finite positions or spins";
     } else if (m.maxXi > m.p.guard.maxOverlap * m.c.Rs) {
       why = "an overlap of " + fmt(m.maxXi / m.c.Rs) + " R_S (limit guard.max_overlap = " +
@@ -325,6 +351,7 @@ StepResult Simulation::step(std::int64_t count) {
       res.message = os.str();
       return res;
     }
+    predicted = fuse;
     ++res.stepsDone;
   }
   return res;
@@ -335,7 +362,7 @@ bool Simulation::Impl::guardCheck(std::string& why) {
   // copy of the state as the rollback point when all is well.
   const double t = s.time();
   const double win = p.guard.energyJumpWindow;
-  if (t - s.guardTime < win / 8.0) return true;
+  if (!guardCheckDue(t)) return true;
   double e = 0;
   for (int i = 0; i < s.n; ++i) {
     const double v1 = s.X[1][i], v2 = s.Z[1][i];

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <random>
 #include <string>
 #include <vector>
@@ -43,7 +44,8 @@ struct DynamicState {
   std::int64_t lastClusterCheck = -1;
   double guardTime = 0, guardEnergy = 0;    // E_tr at the start of the current guard window
   std::mt19937_64 rng;                      // bed rebuilds
-  double time() const { return timeBase + static_cast<double>(step - stepBase) * dt; }
+  double time() const { return timeAt(step); }
+  double timeAt(std::int64_t k) const { return timeBase + static_cast<double>(k - stepBase) * dt; }
 };
 
 /// Per-particle constants (derived from parameters and radii; not evolving).
@@ -70,8 +72,15 @@ struct Simulation::Impl {
   // derived, rebuilt on demand
   std::vector<std::uint32_t> bigFixed;          // fixed disks too large for the grid (checked against all)
   detail::PairRows nbMobile, nbFixed;           // neighbour rows: mobile-mobile (j > i), mobile-fixed
+  detail::PairRows nbCluster;                   // mobile pairs (j > i) within the cluster distance but not nbMobile
   detail::PairRows nbIncoming;                  // per disk j: slots k of pairs (i < j, j), ascending i
-  std::vector<double> pairF;                    // per mobile pair slot: fx, fz on the owner i; torque on j
+  std::vector<std::uint32_t> mobileOwner;       // per slot of nbMobile: its row i
+  std::vector<std::uint32_t> fixedOwner;        // per slot of nbFixed: its row i
+  std::vector<std::uint32_t> incomingRow;       // per entry of nbIncoming: its row (the partner j)
+  struct SlotArrays {                           // per slot: phase 1 of the force pass (contact_slots.hpp)
+    std::vector<double> fx, fz, ti, tj, diss;
+  };
+  SlotArrays slotM, slotF;                      // mobile-mobile and mobile-fixed slots
   struct ForceSums {
     double maxXi = 0, diss = 0;
     int contacts = 0;
@@ -105,15 +114,26 @@ struct Simulation::Impl {
   // neighbours.cpp
   void rebuildNeighbours(bool fromReference);
   bool needsRebuild() const;
+  /// Disks in [b, e) that moved more than half the skin since the last build (part of needsRebuild).
+  std::size_t movedIn(std::size_t b, std::size_t e) const;
   // forces.cpp
-  void computeForces();
+  /// Disks per chunk of the force pass; fixed, so every reduction has a fixed order.
+  static constexpr int kForceChunk = 512;
+  /// Forces and torques of the current state. `tail`, if given, is called for each chunk's disk range
+  /// [b, e) as soon as that chunk's forces are complete, on the thread that computed them: the step fuses
+  /// its corrector into the force pass this way (one pass over memory, one synchronisation fewer).
+  void computeForces(const std::function<void(std::size_t, std::size_t)>* tail = nullptr);
   // clusters.cpp
   void updateClusters(bool force);
+  /// Whether updateClusters(false) at step k would check the pairs (it reads the positions then).
+  bool clusterCheckDue(std::int64_t k) const;
   void recomputeClusterSummary();
   // stability.cpp
   Stability stability() const;
   // guard
   bool guardCheck(std::string& why);
+  /// Whether guardCheck at time t would test the energy (it reads the velocities then).
+  bool guardCheckDue(double t) const { return t - s.guardTime >= p.guard.energyJumpWindow / 8.0; }
   void resolveOverlaps(double allowed);
 };
 
