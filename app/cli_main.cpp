@@ -91,7 +91,7 @@ int main(int argc, char** argv) {
   app.add_option("--scheme", scheme, "integrator: gear6 (the paper's), gear6-pec2, verlet")
       ->check(CLI::IsMember({"gear6", "gear6-pec2", "verlet"}));
   app.add_flag("--allow-unstable-dt", allowUnstable, "run even if dt is above the stability estimate (warns)");
-  app.add_option("--threads", threads, "threads for the force loop");
+  app.add_option("--threads", threads, "threads for the step (used from 8,192 disks up; results do not depend on it)");
   app.add_option("--energy-interval", energyInterval, "sampling interval of energy.csv [s]");
   app.add_option("--profile-at", profileAt, "extra height profiles centred on these times [s]")->delimiter(',');
   app.add_option("--bin-width", binWidth, "profile bin width [R]");

@@ -204,7 +204,7 @@ void forcePass(Simulation::Impl& m, const std::function<void(std::size_t, std::s
                 detail::fixedOrderSum(outF.diss, bStart[i0], bStart[i1]);
   };
   // Phase 2 reads the slots of phase 1: the pool's run() returns only when every chunk is done.
-  detail::ThreadPool* pool = m.pool.get(m.p.threads);
+  detail::ThreadPool* pool = m.stepPool();
   detail::runChunks(pool, chunks, phase1);
   detail::runChunks(pool, chunks, [&](int ch) {
     gatherChunk(m, big, ch, chunkSums[ch]);

@@ -242,7 +242,7 @@ StepResult Simulation::step(std::int64_t count) {
     const double dt = s.dt, invDt = 1.0 / dt, h2 = 0.5 * dt * dt;
     const bool verlet = m.p.scheme == Scheme::VelocityVerlet;
     const bool pec2 = m.p.scheme == Scheme::Gear6PEC2;
-    detail::ThreadPool* pool = m.pool.get(m.p.threads);
+    detail::ThreadPool* pool = m.stepPool();
     // The three coordinate families on a sub-range [b, e) of the disks (element-wise, so any split gives
     // the same numbers).
     auto families = [&](std::size_t b, std::size_t e, auto&& op) {

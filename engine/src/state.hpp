@@ -119,6 +119,11 @@ struct Simulation::Impl {
   // forces.cpp
   /// Disks per chunk of the force pass; fixed, so every reduction has a fixed order.
   static constexpr int kForceChunk = 512;
+  /// Below this many disks the step runs on one thread whatever params.threads says: a step there takes tens
+  /// of microseconds, and the pool's hand-offs cost more than they save (BENCHMARKS.md: 0.83 x with 2 threads
+  /// at 4,000 disks). Results do not depend on it.
+  static constexpr int kMinParallelDisks = 8192;
+  detail::ThreadPool* stepPool() { return s.n < kMinParallelDisks ? nullptr : pool.get(p.threads); }
   /// Forces and torques of the current state. `tail`, if given, is called for each chunk's disk range
   /// [b, e) as soon as that chunk's forces are complete, on the thread that computed them: the step fuses
   /// its corrector into the force pass this way (one pass over memory, one synchronisation fewer).

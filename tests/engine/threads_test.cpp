@@ -6,17 +6,19 @@
 #include "gran/presets.hpp"
 #include "gran/simulation.hpp"
 #include "gran/tile.hpp"
+#include "state.hpp"
 
 namespace {
 
-// A dense flowing state large enough for several force chunks (512 disks) and integrator chunks (4096).
+// A dense flowing state large enough for the pool (Simulation::Impl::kMinParallelDisks = 8,192) and many
+// chunks of 512 disks.
 gran::SimParams flowingTiled(gran::Scheme scheme) {
   static const gran::Simulation base = [] {
     gran::Simulation s(gran::preset("paper-rough-20"));
     EXPECT_TRUE(s.step(80000).ok);  // 4 s: landed and flowing
     return s;
   }();
-  gran::SimParams t = gran::tiledScenario(base, 12);  // 4,800 disks
+  gran::SimParams t = gran::tiledScenario(base, 21);  // 8,400 disks, 17 chunks
   t.scheme = scheme;
   return t;
 }
@@ -32,6 +34,7 @@ TEST(Threads, StatesAreBitIdenticalForAnyThreadCount) {
       gran::Simulation sim(q);
       ASSERT_TRUE(sim.step(300).ok);
       ASSERT_GT(sim.contactCount(), 1000) << "the state should be dense (many contacts)";
+      ASSERT_EQ(sim.impl().pool.pool != nullptr, threads > 1) << "the step must have used the pool";
       const auto h = sim.stateHash();
       const double e = sim.energies().dissipated;
       if (threads == 1) {
