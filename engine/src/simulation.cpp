@@ -9,7 +9,6 @@
 
 #include "bed.hpp"
 #include "integrator.hpp"
-#include "parallel.hpp"
 #include "rng.hpp"
 #include "state.hpp"
 #include "wrap.hpp"
