@@ -137,9 +137,10 @@ int main(int argc, char** argv) {
       spec.scenarioName = "resumed from " + resume;
       if (angle || roughness || bed || n || radius || seed ||
           ((dt || scheme || binWidth || window) && app.count("--tile") == 0))
-        throw gran::ValidationError("--resume: a checkpoint continues with its own parameters; only --threads "
-                                    "applies to it (--dt, --scheme, --bin-width and --window apply together with "
-                                    "--tile, which starts a new scenario from the checkpoint's state)");
+        throw gran::ValidationError("--resume: a checkpoint continues with its own physics and numerics; of the "
+                                    "parameter overrides only --threads applies to it (--dt, --scheme, --bin-width "
+                                    "and --window apply together with --tile, which starts a new scenario from "
+                                    "the checkpoint's state)");
       spec.resumeThreads = threads;
     } else {
       if (scenarioPath.empty() && presetName.empty()) presetName = "demo";

@@ -11,6 +11,9 @@ target_compile_definitions(gran_engine PUBLIC GRAN_VERSION="${PROJECT_VERSION}")
 set_target_properties(gran_engine PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # sqrt without the errno branch: the engine never reads errno after math functions (no change to any value).
 target_compile_options(gran_engine PRIVATE -fno-math-errno)
+# Always, whatever GRAN_DETERMINISTIC_FP says for the rest of the build: the engine's AVX-512, AVX2 and
+# baseline clones give the same bits only without fused multiply-adds (AVX-512 targets would fuse).
+target_compile_options(gran_engine PRIVATE -ffp-contract=off)
 # `#pragma omp simd` marks the loops that must vectorise (contact_slots.hpp); no OpenMP runtime is used.
 target_compile_options(gran_engine PRIVATE -fopenmp-simd)
 # The vector loops select between computed values; without this GCC sinks arithmetic into branches and then

@@ -525,8 +525,11 @@ void Simulation::setLiveParams(const ContactParams& cp, const ClusterParams& cl,
   next.validate();
   Impl& m = *m_impl;
   const bool massRule = cp.bedMass != m.p.contact.bedMass;
+  // The cluster rows reach lambda (r_i + r_j)/2 + skin as built: a larger reach needs new rows.
+  const bool reach = cl.enabled != m.p.cluster.enabled || cl.lambda != m.p.cluster.lambda;
   m.p = next;
   if (massRule) m.initConstants();
+  if (reach) m.listValid = false;  // rebuilt at the next step, before the forces and the cluster check
   m.recomputeClusterSummary();
 }
 

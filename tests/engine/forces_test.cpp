@@ -11,6 +11,7 @@
 #include "cell_grid.hpp"
 #include "contact_law.hpp"
 #include "contact_slots.hpp"
+#include "gran/presets.hpp"
 #include "gran/simulation.hpp"
 #include "state.hpp"
 #include "test_helpers.hpp"
@@ -205,5 +206,18 @@ TEST(ForceKernel, EveryInstructionSetGivesTheSameBits) {
                                                   << " lever=" << lever << " clamp=" << clamp;
         }
       }
+  // Equal masses take the loop's uniform-mass path (no division): the paper's pile, flowing.
+  const SimParams paper = preset("paper-rough-20");
+  std::uint64_t reference = 0;
+  for (const auto isa : isas) {
+    ASSERT_TRUE(detail::setSlotIsa(isa));
+    Simulation sim(paper);
+    ASSERT_TRUE(sim.step(30000).ok);  // 1.5 s: landed on the bed
+    ASSERT_GT(sim.contactCount(), 20);  // the lower rows have landed
+    if (isa == detail::Isa::Base)
+      reference = sim.stateHash();
+    else
+      EXPECT_EQ(sim.stateHash(), reference) << "uniform masses, isa " << static_cast<int>(isa);
+  }
   detail::setSlotIsa(best);
 }
