@@ -48,7 +48,7 @@ void Simulation::Impl::updateClusters(bool force) {
     recomputeClusterSummary();
     return;
   }
-  if (!force && s.lastClusterCheck >= 0 && s.step - s.lastClusterCheck < checkSteps(p, s.dt)) return;
+  if (!force && !clusterCheckDue(s.step)) return;
   s.lastClusterCheck = s.step;
   const int n = s.n;
   const double now = s.time();

@@ -260,18 +260,17 @@ StepResult Simulation::step(std::int64_t count) {
     };
     // Predictor, fused with the neighbour-list check of its chunk (one pass, no serial sweep). After a step
     // whose corrector already predicted this one (below), only the list check is left.
-    auto predictChunk = [&](std::size_t b, std::size_t e, bool listValid) {
+    auto predictChunk = [&](std::size_t b, std::size_t e) {
       if (verlet)
         families(b, e, [&](auto& f) { detail::verletFirst(f, invDt); });
       else
         families(b, e, [&](auto& f) { detail::gearPredict(f, invDt); });
-      moved[b / chunk] = listValid ? m.movedIn(b, e) : 0;
+      moved[b / chunk] = m.listValid ? m.movedIn(b, e) : 0;
     };
     if (!predicted) {
-      const bool listValid = m.listValid;
       detail::runChunks(pool, static_cast<int>(chunks), [&](int c) {
         const std::size_t b = c * chunk;
-        predictChunk(b, std::min(n, b + chunk), listValid);
+        predictChunk(b, std::min(n, b + chunk));
       });
     }
     predicted = false;
@@ -285,7 +284,6 @@ StepResult Simulation::step(std::int64_t count) {
     // instead of twice, and the arithmetic and its order are the same as predicting at the next step's start.
     const std::int64_t after = s.step + 1;
     const bool fuse = k + 1 < count && !m.clusterCheckDue(after) && !m.guardCheckDue(s.timeAt(after));
-    const bool listValidNext = true;  // the rows are valid after this step (rebuilt above if needed)
     const double L = s.length;
     auto wrapAndCheck = [&](std::size_t b, std::size_t e) {
       nonFinite[b / chunk] = detail::countNonFinite(s.X[0].data() + b, s.Z[0].data() + b, s.W[1].data() + b, e - b);
@@ -297,7 +295,7 @@ StepResult Simulation::step(std::int64_t count) {
       else
         families(b, e, [&](auto& f) { detail::gearCorrect(f, h2, invDt); });
       wrapAndCheck(b, e);
-      if (fuse) predictChunk(b, e, listValidNext);
+      if (fuse) predictChunk(b, e);  // the rows are valid here (rebuilt above if needed)
     };
     if (pec2) {
       // First corrector pass, then forces at the corrected state and the second pass (not the paper's scheme).
