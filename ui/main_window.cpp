@@ -7,7 +7,6 @@
 #include <QClipboard>
 #include <QCloseEvent>
 #include <QDialog>
-#include <QDialogButtonBox>
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <QFile>
@@ -24,7 +23,6 @@
 #include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
-#include <QTextBrowser>
 #include <QVBoxLayout>
 
 #include <cmath>
@@ -44,6 +42,7 @@
 #include "ui/reproduce_menu.hpp"
 #include "ui/sim_controller.hpp"
 #include "ui/snapshot_export.hpp"
+#include "ui/text_dialog.hpp"
 #include "ui/viewport_widget.hpp"
 
 // Resources live in a static library: their registration must be pulled in explicitly.
@@ -480,17 +479,9 @@ void MainWindow::buildMenus() {
   QMenu* help = menuBar()->addMenu("&Help");
   help->addAction(act("&User guide", QKeySequence::HelpContents, [this] {
     QFile f(":/chute/GUI.md");
-    QDialog d(this);
-    d.setWindowTitle("Chute user guide");
-    auto* l = new QVBoxLayout(&d);
-    auto* b = new QTextBrowser(&d);
-    b->setMarkdown(f.open(QIODevice::ReadOnly) ? QString::fromUtf8(f.readAll()) : "docs/GUI.md is missing from this build.");
-    l->addWidget(b);
-    auto* bb = new QDialogButtonBox(QDialogButtonBox::Close, &d);
-    connect(bb, &QDialogButtonBox::rejected, &d, &QDialog::reject);
-    l->addWidget(bb);
-    d.resize(760, 640);
-    d.exec();
+    showTextDialog(this, "Chute user guide",
+                   f.open(QIODevice::ReadOnly) ? QString::fromUtf8(f.readAll()) : "docs/GUI.md is missing from this build.",
+                   TextFormat::Markdown, QSize(760, 640));
   }));
   help->addAction(act("&Keyboard shortcuts", {}, [this] {
     QString t = "<table>";

@@ -1,15 +1,11 @@
 // SPDX-License-Identifier: MIT
 #include "ui/reproduce_menu.hpp"
 
-#include <QDialog>
-#include <QDialogButtonBox>
-#include <QTextBrowser>
-#include <QVBoxLayout>
-
 #include <cmath>
 
 #include "gran/figure_run.hpp"
 #include "ui/figure_runner.hpp"
+#include "ui/text_dialog.hpp"
 
 namespace ui {
 namespace {
@@ -167,17 +163,7 @@ void ReproduceMenu::showAbout() {
              .arg(estimate(f.number));
   }
   t += "</table>";
-  QDialog d(parentWidget());
-  d.setWindowTitle("About these figures");
-  auto* l = new QVBoxLayout(&d);
-  auto* b = new QTextBrowser(&d);
-  b->setHtml(t);
-  l->addWidget(b);
-  auto* bb = new QDialogButtonBox(QDialogButtonBox::Close, &d);
-  connect(bb, &QDialogButtonBox::rejected, &d, &QDialog::reject);
-  l->addWidget(bb);
-  d.resize(760, 620);
-  d.exec();
+  showTextDialog(parentWidget(), "About these figures", t, TextFormat::Html, QSize(760, 620));
 }
 
 }  // namespace ui
