@@ -14,6 +14,7 @@ add_library(gran_core STATIC
   src/observe.cpp
   src/params.cpp
   src/profiles.cpp
+  src/reorder.cpp
   src/restitution.cpp
   src/scenario.cpp
   src/serialize.cpp

@@ -9,18 +9,20 @@
 #   --schemes "..."    schemes (default "gear6 verlet")
 #   --repeats R        runs of each build per case (default 5)
 #   --atom-steps W     work per run in atom-steps (default 2e7): steps = max(50, W / N)
+#   --threads T        threads of both builds (default 1)
 # The state: the paper's 400 disks (rough bed, 20 degrees, dt = 5e-5 s) flowing for 4 s with velocity
 # Verlet (built by CLI_A), tiled N/400 times along the chute (as tests/bench/lammps_side_by_side.sh).
 set -euo pipefail
-[ $# -ge 2 ] || { sed -n '2,13p' "$0"; exit 2; }
+[ $# -ge 2 ] || { sed -n '2,14p' "$0"; exit 2; }
 A=$1; B=$2; shift 2
-NS="400 4000 40000"; SCHEMES="gear6 verlet"; REPEATS=5; WORK=2e7
+NS="400 4000 40000"; SCHEMES="gear6 verlet"; REPEATS=5; WORK=2e7; THREADS=1
 while [ $# -gt 0 ]; do
   case "$1" in
     --ns) NS=$2; shift 2 ;;
     --schemes) SCHEMES=$2; shift 2 ;;
     --repeats) REPEATS=$2; shift 2 ;;
     --atom-steps) WORK=$2; shift 2 ;;
+    --threads) THREADS=$2; shift 2 ;;
     *) echo "error: unknown option $1" >&2; exit 2 ;;
   esac
 done
@@ -34,7 +36,7 @@ median() { sort -g | awk '{a[NR]=$1} END {if (NR == 0) print "nan"; else if (NR 
 one() {  # CLI N scheme steps -> "wall user"
   local cli=$1 n=$2 scheme=$3 steps=$4
   /usr/bin/time -f "user %U" -o "$W/time" "$cli" --resume "$W/base/checkpoint.chk" --tile $(( n / 400 )) \
-    --scheme "$scheme" --threads 1 --steps "$steps" --window 0 --energy-interval 1e9 --no-checkpoint \
+    --scheme "$scheme" --threads "$THREADS" --steps "$steps" --window 0 --energy-interval 1e9 --no-checkpoint \
     --out "$W/run" > "$W/out" 2>&1
   local wall user
   wall=$(sed -n 's/^ran [0-9]* steps in \([0-9.e+-]*\) s.*/\1/p' "$W/out")
@@ -45,7 +47,7 @@ one() {  # CLI N scheme steps -> "wall user"
 echo "# A = $A"
 echo "# B = $B"
 echo "# machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'); start $(date -u +%Y-%m-%dT%H:%M:%SZ); load $(cut -d' ' -f1-3 /proc/loadavg)"
-echo "# repeats $REPEATS, atom-steps per run $WORK, one thread"
+echo "# repeats $REPEATS, atom-steps per run $WORK, threads $THREADS"
 echo "case build run wall_s user_s"
 SUMMARY=""
 for n in $NS; do

@@ -24,6 +24,7 @@ set(ENGINE_TEST_SOURCES
   profiles_test.cpp
   provenance_test.cpp
   recorder_test.cpp
+  reorder_test.cpp
   reproduction_test.cpp
   restitution_test.cpp
   static_incline_test.cpp
@@ -42,6 +43,7 @@ add_executable(engine_tests ${ENGINE_TEST_SOURCES})
 # Internals are reachable on purpose (Box2D's test pattern): contact law, bed, grid, integrator kernels.
 target_include_directories(engine_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/core/src)
 target_link_libraries(engine_tests PRIVATE gran::study GTest::gtest_main nlohmann_json::nlohmann_json SQLite::SQLite3)
-target_compile_definitions(engine_tests PRIVATE CHUTE_CLI="$<TARGET_FILE:chute_cli>")
+target_compile_definitions(engine_tests PRIVATE CHUTE_CLI="$<TARGET_FILE:chute_cli>"
+                                                CHUTE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 add_dependencies(engine_tests chute_cli)  # the CLI tests run the real binary (CHUTE_CLI)

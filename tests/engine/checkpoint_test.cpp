@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <bit>
 #include <stdexcept>
 
 #include "gran/io/io.hpp"
@@ -176,4 +177,24 @@ TEST(Checkpoint, BadFilesGiveClearErrors) {
   EXPECT_THROW(saveCheckpoint(sim, dir + "/no_such_dir/x.chk"), std::runtime_error);
   EXPECT_EQ(loadCheckpoint(dir + "/keep.chk").stateHash(), sim.stateHash());
   std::filesystem::remove_all(dir);
+}
+
+// A checkpoint written before issue 15 (state version 2, no user ids): data/smoke_state_v2.chk is the
+// `smoke` preset after 30,000 steps, written by `chute-cli --preset smoke --steps 30000` built from main at
+// 21f0ba8 (release preset); the hashes and energy bits below were printed by that same build after loading it
+// and stepping 2,000 more steps. Exact bits: below Impl::kMinReorderDisks nothing reorders and the engine
+// is deterministic, so the new engine must continue it exactly as the old one did. They pin this toolchain
+// (GCC 12, x86-64, -ffp-contract=off); regenerate them only with a build of 21f0ba8, never from this code.
+TEST(Checkpoint, VersionTwoFileFromBeforeReorderingLoadsAndContinuesBitForBit) {
+  Simulation sim = loadCheckpoint(std::string(CHUTE_TEST_DATA) + "/smoke_state_v2.chk");
+  EXPECT_EQ(sim.stepCount(), 30000);
+  EXPECT_EQ(sim.stateHash(), 0x61f23b17e147427aULL);
+  for (std::size_t k = 0; k < sim.impl().s.ids.size(); ++k) ASSERT_EQ(sim.impl().s.ids[k], k);
+  ASSERT_TRUE(sim.step(2000).ok);
+  EXPECT_EQ(sim.stateHash(), 0x9394413eb69d1b7fULL);
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(sim.energies().translational), 0x40ba7336ac250238ULL);
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(sim.energies().dissipated), 0x4077723e81354ed7ULL);
+  // Written again, it is a version-3 file that loads to the same state.
+  const Simulation again = checkpointFromBytes(checkpointBytes(sim), "memory");
+  EXPECT_EQ(again.stateHash(), sim.stateHash());
 }

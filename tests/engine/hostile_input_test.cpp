@@ -322,10 +322,12 @@ TEST(CheckpointPayload, Version1WithThirtyTwoBitWrapsStillLoads) {
   std::ostringstream rng;
   rng << sim.impl().s.rng;
   const std::size_t tail = 8 + rng.str().size() + 8 + len * 8 + 8 + sim.impl().energyHistory.size() * 16;
-  const std::size_t balance = v2.size() - tail - 40;
+  // Version 3's user ids (8 + 4 n bytes) and rebuild counter (8 bytes) follow the balance; neither existed.
+  const std::size_t order = 8 + len * 4 + 8;
+  const std::size_t balance = v2.size() - tail - order - 40;
   v1.insert(v1.end(), v2.begin() + static_cast<std::ptrdiff_t>(pos + 8 + len * 8),
             v2.begin() + static_cast<std::ptrdiff_t>(balance));
-  v1.insert(v1.end(), v2.begin() + static_cast<std::ptrdiff_t>(balance + 40), v2.end());
+  v1.insert(v1.end(), v2.begin() + static_cast<std::ptrdiff_t>(balance + 40 + order), v2.end());
   const std::uint32_t one = 1;
   std::memcpy(v1.data(), &one, 4);
   const Simulation back = Simulation::deserialize(v1);

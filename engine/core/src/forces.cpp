@@ -209,15 +209,53 @@ void forcePass(Simulation::Impl& m, const std::function<void(std::size_t, std::s
     sums.diss = detail::fixedOrderSum(outM.diss, mStart[i0], mStart[i1]) +
                 detail::fixedOrderSum(outF.diss, bStart[i0], bStart[i1]);
   };
-  // Phase 2 reads the slots of phase 1: the pool's run() returns only when every chunk is done.
-  detail::ThreadPool* pool = m.stepPool();
-  detail::runChunks(pool, chunks, phase1);
-  m.lap(&StepProfile::pairs);
-  detail::runChunks(pool, chunks, [&](int ch) {
+  auto phase2 = [&](int ch) {
     gatherChunk<BigLaw>(m, big, ch, chunkSums[ch]);
     if (tail) (*tail)(static_cast<std::size_t>(ch) * kChunk, static_cast<std::size_t>(std::min(n, (ch + 1) * kChunk)));
-  });
-  m.lap(&StepProfile::correct);
+  };
+  detail::ThreadPool* pool = m.stepPool();
+  if (!pool || chunks < 2) {
+    // One thread: both phases in one sweep, chunk by chunk (phase 1 of chunk c, then phase 2 of chunk c), so
+    // each chunk's slots, state and partners are still in cache when they are summed and corrected, and the
+    // slot arrays never make a round trip through memory (issue 15). The order is legal and changes no bit:
+    // phase 1 of chunk c reads only disks i >= c's first disk and partners j > i, which no earlier chunk's
+    // phase 2 (or tail) writes; phase 2 of chunk c needs the slots of owners i <= its disks (own slots and
+    // reactions of owners i < j), all evaluated by then. The profile reads the clock twice per chunk here.
+    for (int ch = 0; ch < chunks; ++ch) {
+      phase1(ch);
+      m.lap(&StepProfile::pairs);
+      phase2(ch);
+      m.lap(&StepProfile::correct);
+    }
+  } else {
+    // Threads: the same sweep on each thread's own block of chunks. Only a chunk with a partner beyond its
+    // block (chunkReach, neighbours.cpp) must be evaluated before the next block's disks move, and its slots
+    // are the reactions that block needs: those chunks run first (phase A, all blocks in parallel); then each
+    // block sweeps its chunks as above (phase B). A non-boundary chunk's partners all lie in its own block,
+    // ahead of the sweep, and every reaction a chunk needs comes from its own block (swept before it) or from
+    // an earlier block's boundary chunks (phase A). Which chunks are boundary chunks depends on the thread
+    // count; what each chunk computes, and the order of every sum, do not.
+    const int blocks = std::min(pool->size(), chunks);
+    auto blockBegin = [&](int t) { return static_cast<int>(static_cast<long long>(chunks) * t / blocks); };
+    std::vector<char>& early = m.chunkEarly;
+    early.assign(static_cast<std::size_t>(chunks), 0);
+    detail::runChunks(pool, blocks, [&](int t) {
+      const int e = blockBegin(t + 1);
+      for (int ch = blockBegin(t); ch < e; ++ch)
+        if (m.chunkReach[static_cast<std::size_t>(ch)] >= e) {
+          early[static_cast<std::size_t>(ch)] = 1;
+          phase1(ch);
+        }
+    });
+    m.lap(&StepProfile::pairs);
+    detail::runChunks(pool, blocks, [&](int t) {
+      for (int ch = blockBegin(t), e = blockBegin(t + 1); ch < e; ++ch) {
+        if (!early[static_cast<std::size_t>(ch)]) phase1(ch);
+        phase2(ch);
+      }
+    });
+    m.lap(&StepProfile::correct);
+  }
   Sums total;
   for (int k = 0; k < chunks; ++k) {
     total.maxXi = std::max(total.maxXi, chunkSums[k].maxXi);

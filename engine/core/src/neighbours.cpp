@@ -124,6 +124,17 @@ void Simulation::Impl::rebuildNeighbours(bool fromReference) {
       incoming.emplace_back(nbMobile.items[k], k);
   nbIncoming.assign(static_cast<std::size_t>(n), incoming);
   owners(nbIncoming, incomingRow);
+  // Per chunk of the force pass, the last chunk that holds a partner of one of its disks (rows are sorted, so
+  // a row's last item is its largest partner): the threaded force pass evaluates chunks reaching into the
+  // next thread's block first (forces.cpp).
+  const int chunks = (n + kForceChunk - 1) / kForceChunk;
+  chunkReach.assign(static_cast<std::size_t>(chunks), 0);
+  for (int ch = 0; ch < chunks; ++ch) {
+    std::uint32_t last = 0;
+    for (int i = ch * kForceChunk, e = std::min(n, (ch + 1) * kForceChunk); i < e; ++i)
+      if (nbMobile.start[i + 1] > nbMobile.start[i]) last = std::max(last, nbMobile.items[nbMobile.start[i + 1] - 1]);
+    chunkReach[static_cast<std::size_t>(ch)] = std::max(ch, static_cast<int>(last / kForceChunk));
+  }
   listValid = true;
 }
 

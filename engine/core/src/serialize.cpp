@@ -14,8 +14,9 @@ namespace gran {
 namespace {
 
 // Version 2: the wrap counters are 64-bit (issue 11: a 32-bit counter could overflow) and the energy balance's
-// reference is stored. Version 1 is still read.
-constexpr std::uint32_t kStateVersion = 2;
+// reference is stored. Version 3 (issue 15): the disks' user ids (the spatial order, reorder.cpp) and the
+// rebuild counter that schedules the reordering. Versions 1 and 2 are still read (ids in user order).
+constexpr std::uint32_t kStateVersion = 3;
 
 class Writer {
 public:
@@ -52,6 +53,15 @@ public:
     pod(s.balanceKin);
     pod(s.balanceW);
     pod(s.balanceSet);
+  }
+  /// The hash covers the order only once it differs from the user order, so hashes of runs that were never
+  /// reordered (every run below Impl::kMinReorderDisks) are those of the engine before reordering.
+  bool identityOrder = true;
+  template <class S>
+  void order(S& s) {
+    if (hashLayout && identityOrder) return;
+    vec(s.ids);
+    pod(s.rebuilds);
   }
 };
 
@@ -96,6 +106,19 @@ public:
     pod(s.balanceKin);
     pod(s.balanceW);
     pod(s.balanceSet);
+  }
+  /// Versions 1 and 2 have no ids: the disks are in user order, and the reordering schedule starts again.
+  bool legacyOrder = false;
+  template <class S>
+  void order(S& s) {
+    if (legacyOrder) {
+      s.ids.resize(static_cast<std::size_t>(std::max(s.n, 0)));
+      for (std::size_t i = 0; i < s.ids.size(); ++i) s.ids[i] = static_cast<std::uint32_t>(i);
+      s.rebuilds = 0;
+      return;
+    }
+    vec(s.ids);
+    pod(s.rebuilds);
   }
   void wraps(std::vector<std::int64_t>& w) {
     if (!legacyWraps) return vec(w);
@@ -142,6 +165,7 @@ void dynamic(IO& io, S& s, double& angle) {
   io.pod(s.guardTime);
   io.pod(s.guardEnergy);
   io.balance(s);
+  io.order(s);
 }
 
 std::string rngText(const std::mt19937_64& r) {
@@ -175,10 +199,11 @@ Simulation Simulation::deserialize(const std::vector<unsigned char>& bytes) {
   Reader r(bytes);
   std::uint32_t version;
   r.pod(version);
-  if (version != kStateVersion && version != 1)
-    throw std::runtime_error("state: format version " + std::to_string(version) + " is not supported (expected 1 or " +
-                             std::to_string(kStateVersion) + ")");
+  if (version < 1 || version > kStateVersion)
+    throw std::runtime_error("state: format version " + std::to_string(version) +
+                             " is not supported (expected 1 to " + std::to_string(kStateVersion) + ")");
   r.legacyWraps = version == 1;
+  r.legacyOrder = version < 3;
   auto impl = std::make_unique<Impl>();
   Impl& m = *impl;
   std::string json;
@@ -240,6 +265,7 @@ std::uint64_t Simulation::stateHash() const {
   const Impl& m = *m_impl;
   Writer w;
   w.hashLayout = true;
+  w.identityOrder = m.identityOrder();
   auto s = m.s;
   double angle = m.p.angle;
   dynamic(w, s, angle);

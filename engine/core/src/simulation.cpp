@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <sstream>
 
 #include "bed.hpp"
@@ -29,6 +30,8 @@ void Simulation::Impl::allocate() {
   for (auto& a : s.Z) a.assign(n, 0.0);
   for (auto& a : s.W) a.assign(n, 0.0);
   s.wraps.assign(n, 0);
+  s.ids.resize(n);
+  std::iota(s.ids.begin(), s.ids.end(), 0u);
   vx.assign(n, 0.0);
   vz.assign(n, 0.0);
   om.assign(n, 0.0);
@@ -495,20 +498,22 @@ void Simulation::particles(ParticleData& out) const {
   const auto& s = m_impl->s;
   const auto n = static_cast<std::size_t>(s.n);
   const double invDt = 1.0 / s.dt;
-  out.x.assign(s.X[0].begin(), s.X[0].end());
-  out.z.assign(s.Z[0].begin(), s.Z[0].end());
-  out.vx.resize(n);
-  out.vz.resize(n);
-  out.omega.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    out.vx[i] = s.X[1][i] * invDt;
-    out.vz[i] = s.Z[1][i] * invDt;
-    out.omega[i] = s.W[1][i] * invDt;
-  }
-  out.phi.assign(s.W[0].begin(), s.W[0].end());
-  out.radius.assign(m_impl->c.radius.begin(), m_impl->c.radius.end());
+  const auto& rad = m_impl->c.radius;
+  for (auto* v : {&out.x, &out.z, &out.vx, &out.vz, &out.omega, &out.phi, &out.radius}) v->resize(n);
   out.id.resize(n);
-  for (std::size_t i = 0; i < n; ++i) out.id[i] = static_cast<std::int64_t>(i);
+  // In user order: the disk at engine index i goes to entry ids[i] (reorder.cpp), so callers never see the
+  // engine's internal order.
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t u = s.ids[i];
+    out.x[u] = s.X[0][i];
+    out.z[u] = s.Z[0][i];
+    out.vx[u] = s.X[1][i] * invDt;
+    out.vz[u] = s.Z[1][i] * invDt;
+    out.omega[u] = s.W[1][i] * invDt;
+    out.phi[u] = s.W[0][i];
+    out.radius[u] = rad[i];
+    out.id[u] = static_cast<std::int64_t>(u);
+  }
 }
 
 ParticleData Simulation::particles() const {

@@ -31,6 +31,8 @@ struct DynamicState {
   std::vector<std::int64_t> wraps;          // periodic wraps of x, for unwrapped positions (checkpoint v2; v1: int32)
   std::vector<double> refX, refZ;           // positions when the neighbour list was built
   std::vector<PairTimer> timers;            // sorted by key
+  std::vector<std::uint32_t> ids;           // user id (scenario or lattice index) of each disk (reorder.cpp)
+  std::int64_t rebuilds = 0;                // neighbour rebuilds by step(), for the reordering schedule
   std::vector<double> fixX, fixZ, fixR;     // fixed disks (bed first, then the user's)
   int bedCount = 0;                         // leading fixed disks that form the generated bed
   double length = 0;                        // L [m]
@@ -80,6 +82,8 @@ struct Simulation::Impl {
   std::vector<std::uint32_t> mobileOwner;  // per slot of nbMobile: its row i
   std::vector<std::uint32_t> fixedOwner;   // per slot of nbFixed: its row i
   std::vector<std::uint32_t> incomingRow;  // per entry of nbIncoming: its row (the partner j)
+  std::vector<int> chunkReach;             // per force-pass chunk: the last chunk holding a partner of its disks
+  std::vector<char> chunkEarly;            // scratch of the threaded force pass (forces.cpp)
   struct SlotArrays {                      // per slot: phase 1 of the force pass (contact_slots.hpp)
     std::vector<double> fx, fz, ti, tj, diss;
   };
@@ -99,7 +103,7 @@ struct Simulation::Impl {
   double dissPower = 0;            // dissipated power of the last force pass [W]
   int contacts = 0;
   ClusterSummary clusters;
-  std::vector<std::uint64_t> clusterKeys;            // scratch of updateClusters
+  std::vector<std::vector<detail::PairTimer>> chunkTimers;  // per chunk: the new timers (updateClusters)
   std::vector<detail::PairTimer> timerScratch;       // scratch of updateClusters
   std::vector<std::array<double, 2>> energyHistory;  // (t, E_tr) samples for the guard
   detail::PoolHolder pool;                           // worker threads when params.threads > 1
@@ -129,6 +133,23 @@ struct Simulation::Impl {
   void allocate();
   void setGravity();
   void refreshVelocities();
+  // reorder.cpp (issue 15): spatial order of the disks along a Morton curve, in large systems only.
+  /// Below this many disks the order is never changed: the state fits the caches there, and small runs
+  /// (the paper's 400 disks, the pinned reproduction) keep the bits of the engine before reordering.
+  static constexpr int kMinReorderDisks = 16384;
+  /// Every this many neighbour rebuilds of step() (the first included) the disks are reordered.
+  static constexpr int kReorderEvery = 16;
+  int reorderEvery = kReorderEvery;        // 0: never (tests change both)
+  int reorderMinDisks = kMinReorderDisks;  // not part of the state: a restored run takes the defaults
+  bool reorderDue() const;
+  std::vector<std::uint32_t> mortonOrder() const;
+  /// Renumbers the disks: new index k holds the disk that was at perm[k]; invalidates the rows.
+  void applyPermutation(const std::vector<std::uint32_t>& perm);
+  void permuteConstants(const std::vector<std::uint32_t>& perm);
+  /// After a rollback: constants ordered as `currentIds` are reordered to match `targetIds`.
+  void followOrderOf(const std::vector<std::uint32_t>& targetIds, const std::vector<std::uint32_t>& currentIds);
+  void reorder();
+  bool identityOrder() const;
   // neighbours.cpp
   void rebuildNeighbours(bool fromReference);
   bool needsRebuild() const;

@@ -190,6 +190,15 @@ void Simulation::Impl::validateRestored() const {
       badField("pair_timer[" + std::to_string(k) + "]",
                "not a pair i < j < n in ascending order with a start time <= t");
   }
+  // The user ids (reorder.cpp) must be a permutation of 0..n-1: particles() scatters by them.
+  if (s.ids.size() != n) badField("ids", "the state does not hold one user id per mobile disk");
+  std::vector<bool> seen(n, false);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (s.ids[i] >= n || seen[s.ids[i]])
+      badField("ids[" + std::to_string(i) + "]", "the user ids are not a permutation of 0..n-1");
+    seen[s.ids[i]] = true;
+  }
+  if (s.rebuilds < 0) badField("rebuilds", "is negative");
   for (std::size_t k = 0; k < energyHistory.size(); ++k)
     if (!std::isfinite(energyHistory[k][0]) || !std::isfinite(energyHistory[k][1]))
       badField("energy_history[" + std::to_string(k) + "]", "is not finite");

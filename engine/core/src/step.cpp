@@ -87,6 +87,9 @@ StepResult Simulation::step(std::int64_t count) {
     for (const std::size_t v : moved) movedTotal += v;
     m.lap(&StepProfile::predict);
     if (!m.listValid || movedTotal > 0) {
+      // Large systems renumber their disks along a space-filling curve every few rebuilds (reorder.cpp).
+      if (m.reorderDue()) m.reorder();
+      ++s.rebuilds;
       m.rebuildNeighbours(false);
       m.lap(&StepProfile::neighbours);
     }
@@ -137,7 +140,9 @@ StepResult Simulation::step(std::int64_t count) {
     if (!why.empty()) {
       const std::int64_t badStep = s.step;
       const double badTime = s.time();
+      const std::vector<std::uint32_t> ids = s.ids;
       s = m.good;  // roll back to the last state that passed the guard
+      m.followOrderOf(s.ids, ids);  // it may predate a reordering: the constants follow its order
       m.listValid = false;
       m.rebuildNeighbours(true);
       m.refreshVelocities();

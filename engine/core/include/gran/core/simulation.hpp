@@ -56,17 +56,19 @@ struct StepProfile {
 
 /// Cluster ("block") analysis of the paper's rule (physics.md §1.8).
 struct ClusterSummary {
-  std::vector<int> clusterId;  ///< per mobile particle (current order): cluster index, or -1 if in none
+  std::vector<int> clusterId;  ///< per mobile particle, in user order (as ParticleData): cluster index, or -1
   int count = 0;               ///< number of clusters (components of >= minClusterSize)
   int largest = 0;             ///< size of the largest cluster [particles]
   double fraction = 0;         ///< fraction of particles in clusters [-]
   std::int64_t bondedPairs = 0;
 };
 
-/// A copy of the particle state for drawing and output, in the engine's current order.
+/// A copy of the particle state for drawing and output, in user order: entry u is the disk with user id u
+/// (its index in the scenario's particles or the lattice). Large systems keep their disks in another order
+/// internally (a space-filling curve, docs/ARCHITECTURE.md "Spatial order"); no caller ever sees that order.
 struct ParticleData {
   std::vector<double> x, z, vx, vz, omega, phi, radius;  ///< [m], [m/s], [rad/s], [rad], [m]
-  std::vector<std::int64_t> id;                          ///< stable identity (order may change)
+  std::vector<std::int64_t> id;                          ///< the user id: id[u] = u, stable for the whole run
 };
 
 /// A fixed disk: the bed, or an obstacle of the user's.
