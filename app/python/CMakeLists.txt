@@ -34,6 +34,7 @@ pybind11_add_module(chute_python NO_EXTRAS
   module.cpp
   py_convert.cpp
   py_simulation.cpp
+  py_simulation_views.cpp
   py_study.cpp
   py_sweep.cpp)
 target_link_libraries(chute_python PRIVATE gran::study gran_warnings)

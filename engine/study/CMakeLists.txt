@@ -16,6 +16,7 @@ add_library(gran_study STATIC
   src/classify.cpp
   src/compare.cpp
   src/criteria.cpp
+  src/criteria_tools.cpp
   src/evaluate.cpp
   src/figure_files.cpp
   src/figures.cpp
