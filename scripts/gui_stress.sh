@@ -1,9 +1,13 @@
 #!/usr/bin/env bash
 # GUI stress (not in CI; docs/RELIABILITY.md records the results): chute-gui under a virtual X server receives
-# random commands for DURATION seconds through its keyboard shortcuts (play/pause, step, N steps, reset, angle
-# up/down, faster/slower, seams, tilt, fit, zoom, presentation mode, colour modes, the snapshot dialog and the
-# user guide, dismissed) and must neither crash nor, in a sanitizer build, report anything. It first checks
-# that its keys arrive (F1 must open a window), and fails if they do not. Build the GUI with the `asan` preset for the
+# random commands for DURATION seconds, as a keyboard-only user would give them: its shortcuts (play/pause, step,
+# N steps, reset, angle up/down, faster/slower, seams, tilt, fit, zoom, presentation mode, colour modes, the
+# snapshot dialog and the user guide, dismissed), values typed into the fields reached with Tab (roughness, dt, N,
+# angle, ... whatever the focus lands on; valid, out-of-range and garbage values), the menus walked with Alt and
+# the arrow keys (Simulation, View, Export, Explore, Reproduce, Help: every command without a shortcut, figure
+# runs included), presets from File > New from preset, and scenario files opened with Ctrl+O (valid, corrupt,
+# missing). It must neither crash nor, in a sanitizer build, report anything. It first checks that its keys
+# arrive (F1 must open a window), and fails if they do not. Build the GUI with the `asan` preset for the
 # sanitizer run: CHUTE_GUI=build/asan/app/chute-gui scripts/gui_stress.sh 600
 # Usage: scripts/gui_stress.sh [DURATION_S=600] [SEED=1]
 set -euo pipefail
@@ -15,6 +19,12 @@ GUI=${CHUTE_GUI:-build/asan/app/chute-gui}
 command -v xdotool >/dev/null || { echo "gui_stress: needs xdotool" >&2; exit 1; }
 LOG=${STRESS_LOG:-out/gui_stress.log}
 mkdir -p "$(dirname "$LOG")"
+# Files for File > Open scenario: a valid scenario, a corrupt one and one that is out of range.
+FILES=$(mktemp -d)
+trap 'rm -rf "$FILES"' EXIT
+echo '{"n": 150, "angle_deg": 24}' > "$FILES/good.json"
+echo '{"n": 150, "angle_deg": ' > "$FILES/corrupt.json"
+echo '{"n": 150, "angle_deg": 400}' > "$FILES/range.json"
 export ASAN_OPTIONS=detect_leaks=0:halt_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 xvfb-run -a -s "-screen 0 1600x1000x24" bash -c '
   set -u
@@ -57,15 +67,52 @@ xvfb-run -a -s "-screen 0 1600x1000x24" bash -c '
   # play/pause, step, N steps, reset, angle +-1, faster/slower, seams, tilt, fit, zoom in/out, presentation
   # mode, colour modes, sticks, bold clusters, the PNG snapshot dialog and the user guide (both dismissed by a
   # later Escape, or by the next focus).
+  # FIELD, MENU, PRESET and OPEN are compound commands (below).
   keys=(space Right shift+Right ctrl+r ctrl+Up ctrl+Down plus minus g t f ctrl+plus ctrl+minus F11 Escape
-        1 2 3 4 v b ctrl+e F1 Escape Escape)
+        1 2 3 4 v b ctrl+e F1 Escape Escape FIELD FIELD FIELD FIELD MENU MENU MENU PRESET OPEN)
+  values=(0.3 0.75 25 -3 1e9 abc 0 2.5e-5 400 1e-3 60 "" 1,5)
+  menus=(alt+s alt+v alt+e alt+r alt+h)  # not File: its last entry quits
+  files=(good.json corrupt.json range.json missing.json)
+  downs() { for _ in $(seq "$1"); do xdotool key Down 2>/dev/null || true; done; }
   end=$(( $(date +%s) + '"$DURATION"' ))
   n=0
   while [ "$(date +%s)" -lt "$end" ]; do
     kill -0 $gui 2>/dev/null || { echo "gui_stress: chute-gui died after $n commands" >&2; exit 1; }
     focus
     key=${keys[RANDOM % ${#keys[@]}]}
-    xdotool key "$key" 2>/dev/null || true
+    case "$key" in
+      FIELD)  # Tab to some field, type a value key by key, apply it with Enter (or leave it with Escape)
+        for _ in $(seq $((1 + RANDOM % 40))); do xdotool key Tab 2>/dev/null || true; done
+        v=${values[RANDOM % ${#values[@]}]}
+        xdotool key ctrl+a 2>/dev/null || true
+        [ -n "$v" ] && { xdotool type --delay 40 "$v" 2>/dev/null || true; }
+        if [ $((RANDOM % 4)) -eq 0 ]; then xdotool key Escape; else xdotool key Return; fi 2>/dev/null || true
+        key="FIELD:$v" ;;
+      MENU)  # open a menu with its Alt mnemonic and trigger its k-th entry (submenus opened with Right)
+        m=${menus[RANDOM % ${#menus[@]}]}
+        k=$((RANDOM % 22))
+        xdotool key "$m" 2>/dev/null || true
+        sleep 0.3
+        downs $k
+        xdotool key Right Return 2>/dev/null || true
+        key="MENU:$m:$k" ;;
+      PRESET)  # File > New from preset > k-th preset
+        k=$((RANDOM % 16))
+        xdotool key alt+f 2>/dev/null || true
+        sleep 0.3
+        xdotool key Right 2>/dev/null || true
+        downs $k
+        xdotool key Return 2>/dev/null || true
+        key="PRESET:$k" ;;
+      OPEN)  # File > Open scenario: the file name typed into the dialog
+        f=${files[RANDOM % ${#files[@]}]}
+        xdotool key ctrl+o 2>/dev/null || true
+        sleep 1
+        xdotool type --delay 20 "'"$FILES"'/$f" 2>/dev/null || true
+        xdotool key Return 2>/dev/null || true
+        key="OPEN:$f" ;;
+      *) xdotool key "$key" 2>/dev/null || true ;;
+    esac
     echo "$n $key $closed" >> "'"$LOG"'.keys"
     n=$((n + 1))
     sleep 0.$((RANDOM % 5))
