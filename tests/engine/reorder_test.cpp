@@ -142,8 +142,7 @@ TEST(Reorder, SameTrajectoryToRoundOffUnderUserIds) {
 static std::vector<std::string> dumpIdentity(const Simulation& sim) {
   std::istringstream in(lammpsDumpFrame(sim));
   std::string line;
-  while (std::getline(in, line) && line.rfind("ITEM: ATOMS", 0) != 0) {
-  }
+  while (std::getline(in, line) && line.rfind("ITEM: ATOMS", 0) != 0) {}
   std::vector<std::string> out;
   while (std::getline(in, line)) {
     std::istringstream f(line);

@@ -71,9 +71,10 @@ void Simulation::Impl::updateClusters(bool force) {
     auto& next = chunkTimers[static_cast<std::size_t>(ch)];
     next.clear();
     const std::uint64_t lo = static_cast<std::uint64_t>(i0) << 32;
-    std::size_t o = static_cast<std::size_t>(
-        std::lower_bound(s.timers.begin(), s.timers.end(), lo, [](const auto& t, std::uint64_t k) { return t.key < k; }) -
-        s.timers.begin());
+    std::size_t o =
+        static_cast<std::size_t>(std::lower_bound(s.timers.begin(), s.timers.end(), lo,
+                                                  [](const auto& t, std::uint64_t k) { return t.key < k; }) -
+                                 s.timers.begin());
     for (int i = i0; i < i1; ++i) {
       const double xi = x[i], zi = z[i], ri = c.radius[i];
       auto consider = [&](std::uint32_t j) {

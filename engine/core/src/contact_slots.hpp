@@ -31,9 +31,13 @@ struct SlotInput {
   double L, kN, gN, gS, mu, uniformMeff;
 };
 
-/// Per slot: force on the owner (fx, fz), torques on owner and partner, and the dissipated power.
+/// Per slot k: force on the owner (fx, fz) at fx[k - fBase], the owner's torque and the dissipated power at
+/// ti[k - lBase] and diss[k - lBase], the partner's torque at tj[k] (unused for fixed partners). The bases let
+/// the values that only the owner's chunk reads live in a small buffer per chunk that stays in cache
+/// (forces.cpp); a base of 0 addresses arrays over all slots.
 struct SlotOutput {
-  double *fx, *fz, *ti, *tj, *diss;  // tj unused for fixed partners
+  double *fx, *fz, *ti, *tj, *diss;
+  std::size_t fBase = 0, lBase = 0;
 };
 
 /// The reductions of a slot range that do not depend on the order of summation: the largest overlap and
@@ -65,6 +69,7 @@ template <class C>
   double* __restrict oti = out.ti;
   double* __restrict otj = out.tj;
   double* __restrict odiss = out.diss;
+  const std::size_t fb = out.fBase, lb = out.lBase;
   const double L = in.L, hL = 0.5 * in.L;
   const ContactConstants law{in.kN, in.gN, in.gS, in.mu};
   const double uniformMeff = in.uniformMeff;
@@ -96,11 +101,11 @@ template <class C>
     }
     ContactOutput o;
     contactForces<C>(g, touch, dvx, dvz, om[i], wj, meff, law, o);
-    ofx[k] = o.fx;
-    ofz[k] = o.fz;
-    oti[k] = o.ti;
+    ofx[k - fb] = o.fx;
+    ofz[k - fb] = o.fz;
+    oti[k - lb] = o.ti;
     if constexpr (!C::fixedPartner) otj[k] = o.tj;
-    odiss[k] = o.dissipation;
+    odiss[k - lb] = o.dissipation;
     maxXi = std::max(maxXi, o.xi);
     contacts += touch ? 1 : 0;
   }

@@ -6,8 +6,9 @@
 //  2. every disk sums gravity, its own slots in ascending order, its fixed-disk slots, the very large fixed
 //     disks, and the reactions of the pairs where it is the partner, in ascending owner order; then the
 //     step's corrector runs on the chunk (the `tail` callback), while its data are in cache.
-// Both phases are split into fixed chunks of disks (phase 1 takes the slots those disks own) and run on the
-// pool (thread_pool.hpp); scalar sums (dissipated power, contact count) are reduced chunk by chunk in chunk
+// Both phases are split into fixed chunks of disks (phase 1 takes the slots those disks own); one thread sweeps
+// the chunks running both phases on each in turn, threads do the same on their own blocks (thread_pool.hpp;
+// docs/ARCHITECTURE.md, "Spatial order"); scalar sums (dissipated power, contact count) are reduced chunk by chunk in chunk
 // order. Threads only decide who computes a chunk, never the order of a sum, so one thread and many give
 // bit-identical states. Both the slot loop and the large fixed disks evaluate contact_law.hpp's contactLaw;
 // tests check the pass against the law summed by brute force over all pairs.
@@ -85,18 +86,29 @@ inline bool bigContact(const detail::ContactConstants& law, double dx, double dz
 // incoming entries by partner, then owner, so each disk receives its terms in exactly that order, without a
 // short, unpredictable loop per disk (whose exits cost more than the additions).
 // Adds the very large fixed disks' contacts to `sums`.
+// The values of a chunk's slots that only its own phase 2 reads: the owner's torque of the mobile slots and
+// everything of the fixed-disk slots. `own` addresses them as at[k - base] (a per-thread buffer) or over all
+// slots (base 0; a boundary chunk of the threaded pass, whose phase 2 runs after the other blocks' phase 1).
+struct OwnSlots {
+  const double* ti;  // mobile slots: owner's torque, ti[k - mBase]
+  std::size_t mBase;
+  const double *fx, *fz, *t;  // fixed slots: fx[k - fBase] ...
+  std::size_t fBase;
+};
+
 template <class Law>
-void gatherChunk(Simulation::Impl& m, const detail::ContactConstants& law, int ch, Sums& sums) {
+void gatherChunk(Simulation::Impl& m, const detail::ContactConstants& law, int ch, const OwnSlots& own, Sums& sums) {
   const auto& s = m.s;
   const auto& c = m.c;
   const double* __restrict mass = c.mass.data();
   const double* __restrict mfx = m.slotM.fx.data();
   const double* __restrict mfz = m.slotM.fz.data();
-  const double* __restrict mti = m.slotM.ti.data();
+  const double* __restrict mti = own.ti;
   const double* __restrict mtj = m.slotM.tj.data();
-  const double* __restrict bfx = m.slotF.fx.data();
-  const double* __restrict bfz = m.slotF.fz.data();
-  const double* __restrict bti = m.slotF.ti.data();
+  const double* __restrict bfx = own.fx;
+  const double* __restrict bfz = own.fz;
+  const double* __restrict bti = own.t;
+  const std::size_t mb = own.mBase, fb = own.fBase;
   const std::uint32_t* __restrict mOwner = m.mobileOwner.data();
   const std::uint32_t* __restrict bOwner = m.fixedOwner.data();
   const std::uint32_t* __restrict inRow = m.incomingRow.data();
@@ -115,13 +127,13 @@ void gatherChunk(Simulation::Impl& m, const detail::ContactConstants& law, int c
     const std::uint32_t i = mOwner[k];
     fx[i] += mfx[k];
     fz[i] += mfz[k];
-    tq[i] += mti[k];
+    tq[i] += mti[k - mb];
   }
   for (std::uint32_t k = m.nbFixed.start[i0], e = m.nbFixed.start[i1]; k < e; ++k) {
     const std::uint32_t i = bOwner[k];
-    fx[i] += bfx[k];
-    fz[i] += bfz[k];
-    tq[i] += bti[k];
+    fx[i] += bfx[k - fb];
+    fz[i] += bfz[k - fb];
+    tq[i] += bti[k - fb];
   }
   if (!m.bigFixed.empty()) {
     for (int i = i0; i < i1; ++i) {
@@ -145,12 +157,20 @@ void gatherChunk(Simulation::Impl& m, const detail::ContactConstants& law, int c
   }
 }
 
-void resizeSlots(Simulation::Impl::SlotArrays& a, std::size_t n, bool withTj) {
-  a.fx.resize(n);
-  a.fz.resize(n);
-  a.ti.resize(n);
-  if (withTj) a.tj.resize(n);
-  a.diss.resize(n);
+void resizeSlots(Simulation::Impl::SlotArrays& a, std::size_t n, bool mobile, bool ownerValues) {
+  if (mobile) {
+    a.fx.resize(n);
+    a.fz.resize(n);
+    a.tj.resize(n);
+  }
+  if (ownerValues) {
+    if (!mobile) {
+      a.fx.resize(n);
+      a.fz.resize(n);
+    }
+    a.ti.resize(n);
+    a.diss.resize(n);
+  }
 }
 
 template <bool kLiteral, bool kContactLever, bool kClamp, bool kUniform>
@@ -161,8 +181,12 @@ void forcePass(Simulation::Impl& m, const std::function<void(std::size_t, std::s
   const auto& c = m.c;
   const auto& law = m.p.contact;
   const int n = s.n;
-  resizeSlots(m.slotM, m.nbMobile.items.size(), true);
-  resizeSlots(m.slotF, m.nbFixed.items.size(), false);
+  const int chunks = (n + kChunk - 1) / kChunk;
+  detail::ThreadPool* pool = chunks < 2 ? nullptr : m.stepPool();
+  // Arrays over all slots for what other chunks read (partner forces and torques); the owner-only values
+  // need them only for the threaded pass's boundary chunks (below).
+  resizeSlots(m.slotM, m.nbMobile.items.size(), true, pool != nullptr);
+  if (pool) resizeSlots(m.slotF, m.nbFixed.items.size(), false, true);
   const SlotInput inM{m.mobileOwner.data(),
                       m.nbMobile.items.data(),
                       s.X[0].data(),
@@ -188,33 +212,62 @@ void forcePass(Simulation::Impl& m, const std::function<void(std::size_t, std::s
   inF.jx = s.fixX.data();
   inF.jz = s.fixZ.data();
   inF.jr = s.fixR.data();
-  const SlotOutput outM{m.slotM.fx.data(), m.slotM.fz.data(), m.slotM.ti.data(), m.slotM.tj.data(),
-                        m.slotM.diss.data()};
-  const SlotOutput outF{m.slotF.fx.data(), m.slotF.fz.data(), m.slotF.ti.data(), nullptr, m.slotF.diss.data()};
   using BigLaw = detail::LawOptions<kLiteral, kContactLever, kClamp>;
   const detail::ContactConstants big{law.kN, law.gammaN, law.gammaS, law.mu};
-  const int chunks = (n + kChunk - 1) / kChunk;
   m.chunkSums.resize(static_cast<std::size_t>(chunks));
   Sums* chunkSums = m.chunkSums.data();
   const std::uint32_t* mStart = m.nbMobile.start.data();
   const std::uint32_t* bStart = m.nbFixed.start.data();
-  // Phase 1 also reduces its chunk's overlap, contact count and power (the power in a fixed order).
-  auto phase1 = [&](int ch) {
+  // Where a chunk's slots go: partner forces and torques always into the arrays over all slots (another
+  // chunk's phase 2 reads them as reactions); what only the chunk's own phase 2 reads into a buffer of this
+  // thread that is reused chunk after chunk, so it stays in cache and never travels to memory (issue 15),
+  // unless `local` is false (a boundary chunk of the threaded pass). The values are the same either way.
+  struct Local {
+    std::vector<double> mti, mdiss, bfx, bfz, bti, bdiss;
+  };
+  thread_local Local buf;
+  struct Views {
+    SlotOutput outM, outF;
+    OwnSlots own;
+  };
+  auto views = [&](int ch, bool local) {
     const int i0 = ch * kChunk, i1 = std::min(n, (ch + 1) * kChunk);
-    const SlotCounts a = slots<MobileCfg>(inM, outM, mStart[i0], mStart[i1]);
-    const SlotCounts b = slots<FixedCfg>(inF, outF, bStart[i0], bStart[i1]);
+    const std::size_t mk0 = mStart[i0], mk1 = mStart[i1], bk0 = bStart[i0], bk1 = bStart[i1];
+    Views v;
+    if (local) {
+      auto grow = [](std::vector<double>& a, std::size_t need) {
+        if (a.size() < need) a.resize(need);
+      };
+      grow(buf.mti, mk1 - mk0);
+      grow(buf.mdiss, mk1 - mk0);
+      for (auto* a : {&buf.bfx, &buf.bfz, &buf.bti, &buf.bdiss}) grow(*a, bk1 - bk0);
+      v.outM = {m.slotM.fx.data(), m.slotM.fz.data(), buf.mti.data(), m.slotM.tj.data(), buf.mdiss.data(), 0, mk0};
+      v.outF = {buf.bfx.data(), buf.bfz.data(), buf.bti.data(), nullptr, buf.bdiss.data(), bk0, bk0};
+    } else {
+      v.outM = {m.slotM.fx.data(), m.slotM.fz.data(), m.slotM.ti.data(), m.slotM.tj.data(), m.slotM.diss.data(), 0, 0};
+      v.outF = {m.slotF.fx.data(), m.slotF.fz.data(), m.slotF.ti.data(), nullptr, m.slotF.diss.data(), 0, 0};
+    }
+    v.own = {v.outM.ti, v.outM.lBase, v.outF.fx, v.outF.fz, v.outF.ti, v.outF.fBase};
+    return v;
+  };
+  // Phase 1 also reduces its chunk's overlap, contact count and power (the power in a fixed order, counted
+  // from the chunk's first slot whatever the buffer).
+  auto phase1 = [&](int ch, bool local) {
+    const int i0 = ch * kChunk, i1 = std::min(n, (ch + 1) * kChunk);
+    const Views v = views(ch, local);
+    const SlotCounts a = slots<MobileCfg>(inM, v.outM, mStart[i0], mStart[i1]);
+    const SlotCounts b = slots<FixedCfg>(inF, v.outF, bStart[i0], bStart[i1]);
     Sums& sums = chunkSums[ch];
     sums.maxXi = std::max(a.maxXi, b.maxXi);
     sums.contacts = a.contacts + b.contacts;
-    sums.diss = detail::fixedOrderSum(outM.diss, mStart[i0], mStart[i1]) +
-                detail::fixedOrderSum(outF.diss, bStart[i0], bStart[i1]);
+    sums.diss = detail::fixedOrderSum(v.outM.diss + (mStart[i0] - v.outM.lBase), 0, mStart[i1] - mStart[i0]) +
+                detail::fixedOrderSum(v.outF.diss + (bStart[i0] - v.outF.lBase), 0, bStart[i1] - bStart[i0]);
   };
-  auto phase2 = [&](int ch) {
-    gatherChunk<BigLaw>(m, big, ch, chunkSums[ch]);
+  auto phase2 = [&](int ch, bool local) {
+    gatherChunk<BigLaw>(m, big, ch, views(ch, local).own, chunkSums[ch]);
     if (tail) (*tail)(static_cast<std::size_t>(ch) * kChunk, static_cast<std::size_t>(std::min(n, (ch + 1) * kChunk)));
   };
-  detail::ThreadPool* pool = m.stepPool();
-  if (!pool || chunks < 2) {
+  if (!pool) {
     // One thread: both phases in one sweep, chunk by chunk (phase 1 of chunk c, then phase 2 of chunk c), so
     // each chunk's slots, state and partners are still in cache when they are summed and corrected, and the
     // slot arrays never make a round trip through memory (issue 15). The order is legal and changes no bit:
@@ -222,9 +275,9 @@ void forcePass(Simulation::Impl& m, const std::function<void(std::size_t, std::s
     // phase 2 (or tail) writes; phase 2 of chunk c needs the slots of owners i <= its disks (own slots and
     // reactions of owners i < j), all evaluated by then. The profile reads the clock twice per chunk here.
     for (int ch = 0; ch < chunks; ++ch) {
-      phase1(ch);
+      phase1(ch, true);
       m.lap(&StepProfile::pairs);
-      phase2(ch);
+      phase2(ch, true);
       m.lap(&StepProfile::correct);
     }
   } else {
@@ -244,14 +297,15 @@ void forcePass(Simulation::Impl& m, const std::function<void(std::size_t, std::s
       for (int ch = blockBegin(t); ch < e; ++ch)
         if (m.chunkReach[static_cast<std::size_t>(ch)] >= e) {
           early[static_cast<std::size_t>(ch)] = 1;
-          phase1(ch);
+          phase1(ch, false);
         }
     });
     m.lap(&StepProfile::pairs);
     detail::runChunks(pool, blocks, [&](int t) {
       for (int ch = blockBegin(t), e = blockBegin(t + 1); ch < e; ++ch) {
-        if (!early[static_cast<std::size_t>(ch)]) phase1(ch);
-        phase2(ch);
+        const bool local = !early[static_cast<std::size_t>(ch)];
+        if (local) phase1(ch, true);
+        phase2(ch, local);
       }
     });
     m.lap(&StepProfile::correct);

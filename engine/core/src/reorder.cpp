@@ -96,7 +96,8 @@ void Simulation::Impl::applyPermutation(const std::vector<std::uint32_t>& perm) 
   listValid = false;
 }
 
-void Simulation::Impl::followOrderOf(const std::vector<std::uint32_t>& targetIds, const std::vector<std::uint32_t>& currentIds) {
+void Simulation::Impl::followOrderOf(const std::vector<std::uint32_t>& targetIds,
+                                     const std::vector<std::uint32_t>& currentIds) {
   // The constants are in the order of `currentIds`; bring them into that of `targetIds` (after a rollback to
   // a state saved before a reordering).
   if (targetIds == currentIds) return;

@@ -200,8 +200,8 @@ Simulation Simulation::deserialize(const std::vector<unsigned char>& bytes) {
   std::uint32_t version;
   r.pod(version);
   if (version < 1 || version > kStateVersion)
-    throw std::runtime_error("state: format version " + std::to_string(version) +
-                             " is not supported (expected 1 to " + std::to_string(kStateVersion) + ")");
+    throw std::runtime_error("state: format version " + std::to_string(version) + " is not supported (expected 1 to " +
+                             std::to_string(kStateVersion) + ")");
   r.legacyWraps = version == 1;
   r.legacyOrder = version < 3;
   auto impl = std::make_unique<Impl>();

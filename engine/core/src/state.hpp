@@ -84,7 +84,8 @@ struct Simulation::Impl {
   std::vector<std::uint32_t> incomingRow;  // per entry of nbIncoming: its row (the partner j)
   std::vector<int> chunkReach;             // per force-pass chunk: the last chunk holding a partner of its disks
   std::vector<char> chunkEarly;            // scratch of the threaded force pass (forces.cpp)
-  struct SlotArrays {                      // per slot: phase 1 of the force pass (contact_slots.hpp)
+  struct SlotArrays {                      // per slot: phase 1 of the force pass (contact_slots.hpp); what only
+                                           // the owner's chunk reads is kept here only for threaded passes
     std::vector<double> fx, fz, ti, tj, diss;
   };
   SlotArrays slotM, slotF;  // mobile-mobile and mobile-fixed slots
@@ -104,9 +105,9 @@ struct Simulation::Impl {
   int contacts = 0;
   ClusterSummary clusters;
   std::vector<std::vector<detail::PairTimer>> chunkTimers;  // per chunk: the new timers (updateClusters)
-  std::vector<detail::PairTimer> timerScratch;       // scratch of updateClusters
-  std::vector<std::array<double, 2>> energyHistory;  // (t, E_tr) samples for the guard
-  detail::PoolHolder pool;                           // worker threads when params.threads > 1
+  std::vector<detail::PairTimer> timerScratch;              // scratch of updateClusters
+  std::vector<std::array<double, 2>> energyHistory;         // (t, E_tr) samples for the guard
+  detail::PoolHolder pool;                                  // worker threads when params.threads > 1
   // Step profile (StepProfile): `timing` is true only inside step() with profiling on, so a force pass run
   // from set-up or a live change is never counted.
   bool profiling = false, timing = false;

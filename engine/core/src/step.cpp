@@ -141,7 +141,7 @@ StepResult Simulation::step(std::int64_t count) {
       const std::int64_t badStep = s.step;
       const double badTime = s.time();
       const std::vector<std::uint32_t> ids = s.ids;
-      s = m.good;  // roll back to the last state that passed the guard
+      s = m.good;                   // roll back to the last state that passed the guard
       m.followOrderOf(s.ids, ids);  // it may predate a reordering: the constants follow its order
       m.listValid = false;
       m.rebuildNeighbours(true);
