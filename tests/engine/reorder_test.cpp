@@ -235,3 +235,15 @@ TEST(Reorder, SmallSystemsKeepTheirOrderByDefault) {
   EXPECT_GT(sim.impl().s.rebuilds, 0);
   EXPECT_TRUE(identity(sim));
 }
+
+TEST(Reorder, ACheckpointWhoseIdsAreNotAPermutationIsRefused) {
+  Simulation sim(polydispersePile(30, 12));
+  ASSERT_TRUE(sim.step(100).ok);
+  sim.impl().s.ids[0] = sim.impl().s.ids[1];
+  try {
+    Simulation::deserialize(sim.serialize());
+    FAIL() << "a duplicated user id must be refused";
+  } catch (const ValidationError& e) {
+    EXPECT_NE(std::string(e.what()).find("ids[1]"), std::string::npos) << e.what();
+  }
+}

@@ -46,7 +46,9 @@ struct StepProfile {
   std::int64_t steps = 0;  ///< steps timed
   double predict = 0;      ///< predictor and neighbour-list check (when not fused into the previous corrector)
   double neighbours = 0;   ///< neighbour-row rebuilds
-  double pairs = 0;        ///< force pass phase 1, the vectorised slot loop (twice per step for P(EC)^2)
+  double pairs = 0;        ///< force pass phase 1, the vectorised slot loop (twice per step for P(EC)^2); on one
+                           ///< thread timed chunk by chunk inside the sweep; with threads only the boundary
+                           ///< chunks' (the rest of phase 1 runs inside the blocks' sweeps, counted in `correct`)
   double correct = 0;      ///< force pass phase 2: per-disk reduction fused with the corrector, the wrap and
                            ///< finite check, and the next step's predictor when fused
   double guard = 0;        ///< blow-up guard: overlap and energy-jump tests, rollback-point copies, rollbacks
