@@ -16,6 +16,7 @@ set(ENGINE_TEST_SOURCES
   golden_hash_test.cpp
   hostile_input_test.cpp
   inspect_test.cpp
+  interaction_test.cpp
   integrator_test.cpp
   isa_test.cpp
   neighbours_test.cpp

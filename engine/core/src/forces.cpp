@@ -3,7 +3,7 @@
 //  1. every listed pair slot (mobile-mobile, each pair once; mobile-fixed) is evaluated on its own by the
 //     vectorised slot loop (contact_slots.hpp), which stores its force, torques and power and reduces the
 //     chunk's largest overlap and contact count;
-//  2. every disk sums gravity, its own slots in ascending order, its fixed-disk slots, the very large fixed
+//  2. every disk sums gravity (and an external force, Simulation::setExternalForce), its own slots in ascending order, its fixed-disk slots, the very large fixed
 //     disks, and the reactions of the pairs where it is the partner, in ascending owner order; then the
 //     step's corrector runs on the chunk (the `tail` callback), while its data are in cache.
 // Both phases are split into fixed chunks of disks (phase 1 takes the slots those disks own) and run on the
@@ -111,6 +111,11 @@ void gatherChunk(Simulation::Impl& m, const detail::ContactConstants& law, int c
     fz[i] = mass[i] * gz;
     tq[i] = 0.0;
   }
+  for (const auto& e : m.external)  // the GUI's spring drag (Simulation::setExternalForce); usually none
+    if (e.index >= i0 && e.index < i1) {
+      fx[e.index] += e.fx;
+      fz[e.index] += e.fz;
+    }
   for (std::uint32_t k = m.nbMobile.start[i0], e = m.nbMobile.start[i1]; k < e; ++k) {
     const std::uint32_t i = mOwner[k];
     fx[i] += mfx[k];
@@ -232,6 +237,7 @@ void forcePass(Simulation::Impl& m, const std::function<void(std::size_t, std::s
 }  // namespace
 
 void Simulation::Impl::computeForces(const std::function<void(std::size_t, std::size_t)>* tail) {
+  for (auto& e : external) e.index = indexOfId(e.id);  // disks may have been reordered since it was set
   const bool lit = p.contact.rotation == RotationConvention::PaperLiteral;
   const bool lever = p.contact.leverArm == LeverArm::ContactPoint;
   const bool clamp = p.contact.clampNormal;

@@ -426,6 +426,94 @@ void Simulation::setLiveParams(const ContactParams& cp, const ClusterParams& cl,
 }
 
 // ---------------------------------------------------------------------------------------------------------
+// Interaction (the GUI's mouse): external forces and obstacles, between steps
+
+void Simulation::setExternalForce(std::int64_t id, double fx, double fz) {
+  Impl& m = *m_impl;
+  const int i = m.indexOfId(id);
+  if (i < 0)
+    throw ValidationError("external force: disk id " + std::to_string(id) + " is unknown: allowed [0, " +
+                          std::to_string(m.s.n - 1) + "]");
+  if (!std::isfinite(fx) || !std::isfinite(fz))
+    throw ValidationError("external force: (" + fmt(fx) + ", " + fmt(fz) + ") N is not finite");
+  auto it = std::find_if(m.external.begin(), m.external.end(), [&](const auto& e) { return e.id == id; });
+  if (fx == 0 && fz == 0) {
+    if (it != m.external.end()) m.external.erase(it);
+  } else if (it != m.external.end()) {
+    it->fx = fx;
+    it->fz = fz;
+  } else {
+    m.external.push_back({id, i, fx, fz});
+  }
+  m.s.balanceSet = 0;  // work from outside: the balance starts again once the force is gone
+}
+
+void Simulation::clearExternalForces() {
+  m_impl->external.clear();
+  m_impl->s.balanceSet = 0;
+}
+
+DiskState Simulation::disk(std::int64_t id) const {
+  const Impl& m = *m_impl;
+  const int i = m.indexOfId(id);
+  if (i < 0)
+    throw ValidationError("disk id " + std::to_string(id) + " is unknown: allowed [0, " + std::to_string(m.s.n - 1) +
+                          "]");
+  const double invDt = 1.0 / m.s.dt;
+  DiskState d;
+  d.x = m.s.X[0][i];
+  d.z = m.s.Z[0][i];
+  d.vx = m.s.X[1][i] * invDt;
+  d.vz = m.s.Z[1][i] * invDt;
+  d.omega = m.s.W[1][i] * invDt;
+  d.radius = m.c.radius[i];
+  d.mass = m.c.mass[i];
+  return d;
+}
+
+void Simulation::Impl::fixedDisksChanged() {
+  ++s.bedVersion;
+  listValid = false;
+  rebuildNeighbours(false);
+  s.balanceSet = 0;  // the state was changed from outside: the energy balance starts again
+  good = s;
+  energyHistory.clear();
+}
+
+void Simulation::addFixedDisk(double x, double z, double radius) {
+  Impl& m = *m_impl;
+  const double R = m.p.radius;
+  if (!std::isfinite(x) || !std::isfinite(z))
+    throw ValidationError("fixed disk: position (" + fmt(x) + ", " + fmt(z) + ") m is not finite");
+  if (!std::isfinite(radius) || radius < 0.01 * R || radius > 100 * R)
+    throw ValidationError("fixed disk: radius = " + fmt(radius) + " m is out of range: allowed [0.01 R, 100 R] = [" +
+                          fmt(0.01 * R) + ", " + fmt(100 * R) + "] m");
+  const double L = m.s.length;
+  m.s.fixX.push_back(std::min(x - L * std::floor(x / L), std::nextafter(L, 0.0)));
+  m.s.fixZ.push_back(z);
+  m.s.fixR.push_back(radius);
+  m.resolveOverlaps(0.1 * m.p.guard.maxOverlap * m.c.Rs);
+  m.fixedDisksChanged();
+}
+
+bool Simulation::removeFixedDiskAt(double x, double z) {
+  Impl& m = *m_impl;
+  const double L = m.s.length, hL = 0.5 * L;
+  for (std::size_t k = m.s.fixR.size(); k-- > static_cast<std::size_t>(m.s.bedCount);) {  // the newest first
+    const double dx = detail::minImage(x - m.s.fixX[k], L, hL), dz = z - m.s.fixZ[k];
+    if (dx * dx + dz * dz > m.s.fixR[k] * m.s.fixR[k]) continue;
+    m.s.fixX.erase(m.s.fixX.begin() + static_cast<std::ptrdiff_t>(k));
+    m.s.fixZ.erase(m.s.fixZ.begin() + static_cast<std::ptrdiff_t>(k));
+    m.s.fixR.erase(m.s.fixR.begin() + static_cast<std::ptrdiff_t>(k));
+    m.fixedDisksChanged();
+    return true;
+  }
+  return false;
+}
+
+int Simulation::bedDiskCount() const { return m_impl->s.bedCount; }
+
+// ---------------------------------------------------------------------------------------------------------
 // Accessors
 
 const SimParams& Simulation::params() const { return m_impl->p; }

@@ -118,6 +118,18 @@ struct Simulation::Impl {
     profile.*phase += std::chrono::duration<double>(now - lapStart).count();
     lapStart = now;
   }
+  // External forces (Simulation::setExternalForce), added after gravity in phase 2 of the force pass. Kept
+  // by stable id; `index` is resolved from it (indexOfId) at the start of every force pass.
+  struct ExternalForce {
+    std::int64_t id = 0;
+    int index = 0;
+    double fx = 0, fz = 0;
+  };
+  std::vector<ExternalForce> external;
+  /// The array index of mobile disk `id`, or -1. Disks are not reordered (yet): the id is the index.
+  int indexOfId(std::int64_t id) const { return id >= 0 && id < s.n ? static_cast<int>(id) : -1; }
+  /// After a change of the fixed disks: neighbour rows, rollback point and energy balance start again.
+  void fixedDisksChanged();
   mutable std::vector<FixedDisk> fixedCache;  // fixedDisks() view, refreshed when bedVersion changes
   mutable std::int64_t fixedCacheVersion = -1;
 

@@ -217,7 +217,7 @@ bool Simulation::Impl::guardCheck(std::string& why) {
   }
   // Energy balance (physics.md §4 case 8): E_mech + W_diss stays at its starting value in a stable run; an
   // unstable step creates energy that the dashpots then dissipate, which no jump in E_tr needs to show.
-  if (s.balanceSet == 0) {
+  if (s.balanceSet == 0 || !external.empty()) {  // an external force does work the balance does not count
     resetBalance();
   } else {
     const Energies en = energies();

@@ -74,6 +74,12 @@ struct FixedDisk {
   double x = 0, z = 0, radius = 0;  ///< [m]
 };
 
+/// One mobile disk's current state (Simulation::disk).
+struct DiskState {
+  double x = 0, z = 0, vx = 0, vz = 0, omega = 0;  ///< [m], [m/s], [rad/s]
+  double radius = 0, mass = 0;                     ///< [m], [kg]
+};
+
 class Simulation {
 public:
   /// Builds the bed and the initial state. Throws ValidationError on bad parameters.
@@ -101,6 +107,28 @@ public:
   void setScheme(Scheme s);
   /// Threads for the step, 1..256. Results are bit-identical for every count (forces.cpp).
   void setThreads(int threads);
+
+  // --- interaction (the GUI's mouse: a spring drag, obstacles placed and removed), between steps ---
+  // Mobile disks are named by their stable id (ParticleData::id), never by their place in the arrays, which
+  // may change. Neither change is part of the scenario: a checkpoint keeps the fixed disks (they are state)
+  // but not the external forces (the caller's, renewed between step batches).
+  /// Adds the constant force (fx, fz) [N] to mobile disk `id` in every step's force pass until it is
+  /// replaced; (0, 0) removes it. While any external force acts, the guard's energy balance (physics.md §4
+  /// case 8) is not tested: the force does work the balance does not count. Throws ValidationError for an
+  /// unknown id or a non-finite force.
+  void setExternalForce(std::int64_t id, double fx, double fz);
+  void clearExternalForces();
+  /// Mobile disk `id`'s current state. Throws ValidationError for an unknown id.
+  DiskState disk(std::int64_t id) const;
+  /// Adds a fixed disk (an obstacle) at (x, z) of radius r in [0.01 R, 100 R]; x is wrapped into [0, L).
+  /// Mobile disks it overlaps are lifted clear of it (as after a bed change: moved, never exploded); the
+  /// neighbour rows are rebuilt and bedVersion() changes. Throws ValidationError for bad values.
+  void addFixedDisk(double x, double z, double radius);
+  /// Removes the obstacle (a fixed disk that is not part of the bed) whose disk contains (x, z); the
+  /// contacts with it end (the shear force has no memory, physics.md §1.3: no spring to drop). Returns false,
+  /// changing nothing, when no obstacle contains the point.
+  bool removeFixedDiskAt(double x, double z);
+  int bedDiskCount() const;  ///< fixedDisks()[0, bedDiskCount()) is the bed; the rest are obstacles
 
   // --- step profile (off by default; when on, a few clock reads per step, never per disk) ---
   void setStepProfiling(bool on);

@@ -1,0 +1,125 @@
+// SPDX-License-Identifier: MIT
+// The interaction API of Simulation (the GUI's mouse): an external force on one disk, obstacles added and
+// removed live. Checked against Newton's second law (a constant force on a free disk: x = x0 + F t^2 / 2m),
+// against the contact law (an obstacle stops a disk, removing it restores free motion) and for bad input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "gran/core/simulation.hpp"
+#include "test_helpers.hpp"
+
+namespace {
+
+using namespace gran;
+using gran::test::disk;
+
+TEST(Interaction, AConstantForceMovesAFreeDiskAsFOverMPredicts) {
+  SimParams p = test::isolated(5.0, 1000.0);
+  p.dt = 1e-4;
+  p.particles = {disk(100, 50, 0.5, 0), disk(300, 50)};
+  for (Scheme s : {Scheme::Gear6, Scheme::VelocityVerlet}) {
+    p.scheme = s;
+    Simulation sim(p);
+    const double m = sim.disk(0).mass, fx = 2.0, fz = -3.0, t = 0.5;
+    sim.setExternalForce(0, fx, fz);
+    sim.step(static_cast<std::int64_t>(std::lround(t / p.dt)));
+    const DiskState d = sim.disk(0), other = sim.disk(1);
+    // Constant acceleration a = F/m from (100, 50) at v0 = (0.5, 0). Both schemes integrate a constant force
+    // exactly; the only difference is when it starts: a force set between steps enters at the next force
+    // evaluation, so the first step still uses the acceleration of the last one (without it). That lag is at
+    // most one step: v is short by at most a dt, x by at most a dt t (dt = 1e-4 s: 2e-4 m/s, 1e-4 m here).
+    const double ax = fx / m, az = fz / m, tolV = std::hypot(ax, az) * p.dt, tolX = tolV * t;
+    EXPECT_NEAR(d.x, 100 + 0.5 * t + 0.5 * ax * t * t, tolX) << toString(s);
+    EXPECT_NEAR(d.z, 50 + 0.5 * az * t * t, tolX) << toString(s);
+    EXPECT_NEAR(d.vx, 0.5 + ax * t, tolV) << toString(s);
+    EXPECT_NEAR(d.vz, az * t, tolV) << toString(s);
+    // Far more than round-off: the force really acted for the whole time (0.5 s of 1 m/s^2 or more).
+    EXPECT_GT(d.vx - 0.5, 0.99 * ax * t);
+    EXPECT_EQ(other.x, 300.0);  // only the disk named by its id feels it
+    EXPECT_EQ(other.vz, 0.0);
+    // (0, 0) removes it: once the integrator has settled (Gear's higher derivatives take a few dozen steps to
+    // follow a jump of the force) the disk coasts at a constant speed.
+    sim.setExternalForce(0, 0, 0);
+    sim.step(200);
+    const double vx = sim.disk(0).vx;
+    sim.step(100);
+    EXPECT_NEAR(sim.disk(0).vx, vx, 1e-12) << toString(s);
+  }
+}
+
+TEST(Interaction, ExternalForcesAreRefusedForUnknownDisksAndBadValues) {
+  SimParams p = test::isolated();
+  p.particles = {disk(100, 50)};
+  Simulation sim(p);
+  EXPECT_THROW(sim.setExternalForce(1, 1, 0), ValidationError);
+  EXPECT_THROW(sim.setExternalForce(-1, 1, 0), ValidationError);
+  EXPECT_THROW(sim.setExternalForce(0, NAN, 0), ValidationError);
+  EXPECT_THROW(sim.disk(7), ValidationError);
+  sim.setExternalForce(0, 1, 0);
+  sim.clearExternalForces();
+  sim.step(10);
+  EXPECT_EQ(sim.disk(0).vx, 0.0);
+}
+
+TEST(Interaction, AnAddedObstacleStopsADiskAndItsRemovalRestoresFreeMotion) {
+  // A disk moving at +1 m/s along x; an obstacle of the same radius (5 m) placed 5 m ahead of it. Without
+  // gravity and with the paper's overdamped contact (gamma_N = 1000 1/s), the disk hits it and stays: its speed
+  // along x ends near zero (e = 0 at this speed) and it never passes the obstacle.
+  SimParams p = test::isolated(5.0, 1000.0);
+  p.dt = 5e-5;
+  p.particles = {disk(100, 50, 1.0, 0)};
+  Simulation sim(p);
+  const int fixed0 = static_cast<int>(sim.fixedDisks().size());
+  const auto version = sim.bedVersion();
+  sim.addFixedDisk(115, 50, 5.0);
+  EXPECT_EQ(static_cast<int>(sim.fixedDisks().size()), fixed0 + 1);
+  EXPECT_NE(sim.bedVersion(), version);
+  EXPECT_EQ(sim.bedDiskCount(), 0);
+  sim.step(static_cast<std::int64_t>(std::lround(15.0 / p.dt)));  // 15 s: a free disk would be at x = 115
+  const DiskState hit = sim.disk(0);
+  EXPECT_LT(hit.x, 115 - 9.5);  // never through: at most a small overlap with the obstacle (r + r = 10 m)
+  EXPECT_GT(hit.x, 104.0);      // it did get there (5 m in 5 s, then stopped)
+  EXPECT_LT(std::abs(hit.vx), 0.01);
+  // Remove it (a point inside it) and push the disk again: it passes where the obstacle was.
+  EXPECT_FALSE(sim.removeFixedDiskAt(130, 50));  // no obstacle there: nothing changes
+  EXPECT_EQ(static_cast<int>(sim.fixedDisks().size()), fixed0 + 1);
+  EXPECT_TRUE(sim.removeFixedDiskAt(116, 51));
+  EXPECT_EQ(static_cast<int>(sim.fixedDisks().size()), fixed0);
+  sim.setExternalForce(0, 1.0 * sim.disk(0).mass, 0);  // a = 1 m/s^2 for 1 s
+  sim.step(static_cast<std::int64_t>(std::lround(1.0 / p.dt)));
+  sim.setExternalForce(0, 0, 0);
+  sim.step(200);  // the force leaves with a lag of one step, and Gear settles (see the first test)
+  const double v = sim.disk(0).vx;
+  EXPECT_NEAR(v, hit.vx + 1.0, 2 * 1.0 * p.dt);
+  sim.step(static_cast<std::int64_t>(std::lround(25.0 / p.dt)));
+  EXPECT_NEAR(sim.disk(0).vx, v, 1e-12);  // free motion: nothing left of the obstacle
+  EXPECT_GT(sim.disk(0).x, 125.0);
+}
+
+TEST(Interaction, AnObstacleOnTopOfADiskLiftsItAndTheBedCannotBeRemoved) {
+  SimParams p;  // the paper's chute: a rough bed
+  p.n = 40;
+  Simulation sim(p);
+  const int bed = sim.bedDiskCount();
+  ASSERT_GT(bed, 0);
+  const FixedDisk b = sim.fixedDisks()[3];
+  EXPECT_FALSE(sim.removeFixedDiskAt(b.x, b.z));  // a bed disk is not an obstacle
+  EXPECT_EQ(static_cast<int>(sim.fixedDisks().size()), bed);
+  // An obstacle right on disk 0: the disk is lifted clear (no overlap beyond the guard's tolerance), and the
+  // run goes on without a blow-up.
+  const DiskState d = sim.disk(0);
+  sim.addFixedDisk(d.x, d.z, p.radius);
+  ASSERT_TRUE(sim.step(1).ok);
+  EXPECT_LT(sim.maxOverlapRatio(), 0.2);
+  EXPECT_TRUE(sim.step(2000).ok);
+  EXPECT_THROW(sim.addFixedDisk(d.x, d.z, 0.0), ValidationError);
+  EXPECT_THROW(sim.addFixedDisk(d.x, d.z, 1000 * p.radius), ValidationError);
+  EXPECT_THROW(sim.addFixedDisk(NAN, d.z, p.radius), ValidationError);
+  // The obstacle is state: a copy made through serialize() has it.
+  const Simulation copy = Simulation::deserialize(sim.serialize());
+  EXPECT_EQ(copy.fixedDisks().size(), sim.fixedDisks().size());
+  EXPECT_EQ(copy.stateHash(), sim.stateHash());
+}
+
+}  // namespace
