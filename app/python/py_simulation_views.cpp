@@ -296,6 +296,7 @@ void bindSimulationViews(py::class_<PySimulation>& c) {
       },
       py::arg("path"), py::arg("format") = "xyz",
       "Writes one frame of the current state (atomically): 'xyz' (extended XYZ, OVITO), 'lammps' (dump custom) or "
-      "'vtp' (VTK PolyData, ParaView). Mobile disks are species F / type 1, fixed disks B / type 2.");}
+      "'vtp' (VTK PolyData, ParaView). Mobile disks are species F / type 1, fixed disks B / type 2.");
+}
 
 }  // namespace chutepy
