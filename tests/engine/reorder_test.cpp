@@ -247,3 +247,26 @@ TEST(Reorder, ACheckpointWhoseIdsAreNotAPermutationIsRefused) {
     EXPECT_NE(std::string(e.what()).find("ids[1]"), std::string::npos) << e.what();
   }
 }
+
+TEST(Reorder, DisksAreAddressedByUserIdAfterAReordering) {
+  Pair p = landedPair();
+  ASSERT_TRUE(p.sorted.step(300).ok);
+  ASSERT_FALSE(identity(p.sorted));
+  const ParticleData d = p.sorted.particles();
+  for (const int u : {0, 1, 100, 359}) {
+    const DiskState s = p.sorted.disk(u);
+    EXPECT_EQ(s.x, d.x[u]);
+    EXPECT_EQ(s.z, d.z[u]);
+    EXPECT_EQ(s.radius, d.radius[u]);
+  }
+  // An external force on user id 100 acts on that disk, wherever the engine keeps it: the same push in the
+  // reordered and the plain run moves the disk alike (to round-off).
+  ASSERT_TRUE(p.plain.step(300).ok);
+  p.plain.setExternalForce(100, 0, 50 * p.plain.disk(100).mass * 9.81);
+  p.sorted.setExternalForce(100, 0, 50 * p.sorted.disk(100).mass * 9.81);
+  ASSERT_TRUE(p.plain.step(200).ok);
+  ASSERT_TRUE(p.sorted.step(200).ok);
+  EXPECT_NEAR(p.sorted.disk(100).z, p.plain.disk(100).z, 1e-9 * p.plain.params().radius);
+  EXPECT_NEAR(p.sorted.disk(100).vz, p.plain.disk(100).vz, 1e-9 * std::max(1.0, std::abs(p.plain.disk(100).vz)));
+  EXPECT_GT(p.plain.disk(100).vz, 0.0) << "the push must have lifted the disk";
+}

@@ -131,8 +131,19 @@ struct Simulation::Impl {
     double fx = 0, fz = 0;
   };
   std::vector<ExternalForce> external;
-  /// The array index of mobile disk `id`, or -1. Disks are not reordered (yet): the id is the index.
-  int indexOfId(std::int64_t id) const { return id >= 0 && id < s.n ? static_cast<int>(id) : -1; }
+  /// The array index of mobile disk `id` (its user id, DynamicState::ids), or -1. The inverse permutation is
+  /// cached and checked on every use (the entry must map back to `id`), so it is rebuilt only after the
+  /// order changed (a reordering, a rollback, a restore).
+  int indexOfId(std::int64_t id) const {
+    if (id < 0 || id >= s.n) return -1;
+    const auto u = static_cast<std::size_t>(id);
+    if (indexOfUser.size() != s.ids.size() || s.ids[indexOfUser[u]] != u) {
+      indexOfUser.resize(s.ids.size());
+      for (std::size_t i = 0; i < s.ids.size(); ++i) indexOfUser[s.ids[i]] = static_cast<std::uint32_t>(i);
+    }
+    return static_cast<int>(indexOfUser[u]);
+  }
+  mutable std::vector<std::uint32_t> indexOfUser;  // cache of indexOfId
   /// After a change of the fixed disks: neighbour rows, rollback point and energy balance start again.
   void fixedDisksChanged();
   mutable std::vector<FixedDisk> fixedCache;  // fixedDisks() view, refreshed when bedVersion changes
