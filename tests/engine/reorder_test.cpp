@@ -262,11 +262,13 @@ TEST(Reorder, DisksAreAddressedByUserIdAfterAReordering) {
   // An external force on user id 100 acts on that disk, wherever the engine keeps it: the same push in the
   // reordered and the plain run moves the disk alike (to round-off).
   ASSERT_TRUE(p.plain.step(300).ok);
+  Simulation unpushed = p.plain;
+  ASSERT_TRUE(unpushed.step(200).ok);
   p.plain.setExternalForce(100, 0, 50 * p.plain.disk(100).mass * 9.81);
   p.sorted.setExternalForce(100, 0, 50 * p.sorted.disk(100).mass * 9.81);
   ASSERT_TRUE(p.plain.step(200).ok);
   ASSERT_TRUE(p.sorted.step(200).ok);
   EXPECT_NEAR(p.sorted.disk(100).z, p.plain.disk(100).z, 1e-9 * p.plain.params().radius);
   EXPECT_NEAR(p.sorted.disk(100).vz, p.plain.disk(100).vz, 1e-9 * std::max(1.0, std::abs(p.plain.disk(100).vz)));
-  EXPECT_GT(p.plain.disk(100).vz, 0.0) << "the push must have lifted the disk";
+  EXPECT_GT(p.plain.disk(100).vz, unpushed.disk(100).vz + 1.0) << "the push must have moved the disk up";
 }
