@@ -326,7 +326,7 @@ void bindSimulation(py::module_& m) {
         const std::size_t n = rows.size();
         py::array_t<std::int64_t> step(static_cast<py::ssize_t>(n));
         py::array_t<std::int32_t> clusters(static_cast<py::ssize_t>(n)), largest(static_cast<py::ssize_t>(n));
-        std::vector<double> t(n), tr(n), rot(n), pot(n), el(n), dis(n), frac(n);
+        std::vector<double> t(n), tr(n), rot(n), pot(n), el(n), dis(n), frac(n), vxm(n), px(n), pz(n);
         for (std::size_t i = 0; i < n; ++i) {
           const auto& r = rows[i];
           step.mutable_data()[i] = r.step;
@@ -334,6 +334,7 @@ void bindSimulation(py::module_& m) {
           largest.mutable_data()[i] = r.largestCluster;
           t[i] = r.time, tr[i] = r.translational, rot[i] = r.rotational, pot[i] = r.potential;
           el[i] = r.elastic, dis[i] = r.dissipated, frac[i] = r.clusterFraction;
+          vxm[i] = r.meanVx, px[i] = r.px, pz[i] = r.pz;
         }
         py::dict d;
         d["step"] = step;
@@ -346,6 +347,9 @@ void bindSimulation(py::module_& m) {
         d["clusters"] = clusters;
         d["largest_cluster"] = largest;
         d["cluster_fraction"] = array1(frac);
+        d["vx_mean"] = array1(vxm);
+        d["p_x"] = array1(px);
+        d["p_z"] = array1(pz);
         if (wantFrame(asFrame)) return toFrame(d);
         return d;
       },
@@ -355,7 +359,8 @@ void bindSimulation(py::module_& m) {
       "every energy_interval [s] as chute-cli's energy.csv (at the start, at every multiple, at the end). Returns "
       "the series as a pandas DataFrame (as_frame=None: when pandas is installed) or a dict of NumPy arrays: step, "
       "time [s], translational, rotational, potential, elastic, dissipated [J], clusters, largest_cluster, "
-      "cluster_fraction. energy_interval=None: no sampling, returns None. Releases the GIL; Ctrl+C and blow-ups as "
+      "cluster_fraction, vx_mean [m/s], p_x, p_z [kg m/s]. energy_interval=None: no sampling, returns None. Releases "
+      "the GIL; Ctrl+C and blow-ups as "
       "step().");
 
   // ------------------------------------------------------------------ state (copies)

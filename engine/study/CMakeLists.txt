@@ -13,6 +13,7 @@ add_custom_target(gran_git_commit
   COMMENT "git commit for the sweep database")
 
 add_library(gran_study STATIC
+  src/bagnold.cpp
   src/classify.cpp
   src/compare.cpp
   src/criteria.cpp

@@ -141,7 +141,7 @@ TEST(Scenario, RejectsUnknownKeysWrongTypesAndBadValues) {
   expectKey(R"({"angle_deg": 95})", "angle_deg");
   expectKey(R"({"bed": {"roughness": 2}})", "bed.roughness");
   expectKey(R"({"n": 0})", "'n'");
-  expectKey(R"({"version": 2})", "'version'");
+  expectKey(R"({"version": 3})", "'version'");  // 1 and 2 are read
   expectKey(R"({"dt": 1e-5,})", "JSON");
   expectKey("{", "JSON");
   expectKey("[1, 2]", "object");

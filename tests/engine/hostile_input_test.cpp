@@ -294,7 +294,8 @@ TEST(CheckpointPayload, UnstableDtWithoutTheOverrideIsRefused) {
   EXPECT_TRUE(has(m, "V:state: dt = 0.001 s is above the stability estimate")) << m;
 }
 
-// Version 1 stored the wrap counters as 32-bit integers: such a file still loads, with the same state.
+// Version 1 stored the wrap counters as 32-bit integers: such a file still loads, with the same state. (The
+// payload below is built from a version-3 one; tests/engine/scenario_v2_test.cpp reads a real version-2 file.)
 TEST(CheckpointPayload, Version1WithThirtyTwoBitWrapsStillLoads) {
   Simulation sim(smallPile());
   ASSERT_TRUE(sim.step(3000).ok);
@@ -318,14 +319,18 @@ TEST(CheckpointPayload, Version1WithThirtyTwoBitWrapsStillLoads) {
     const auto* b = reinterpret_cast<const unsigned char*>(&w32);
     v1.insert(v1.end(), b, b + 4);
   }
-  // Version 1 also had no energy balance reference (5 x 8 bytes before the RNG text, the radii, the history).
+  // Version 1 also had no energy balance reference (5 x 8 bytes before the RNG text, the radii, the history)
+  // and, like version 2, no masses and inverse inertias (version 3: two arrays after the radii).
   std::ostringstream rng;
   rng << sim.impl().s.rng;
-  const std::size_t tail = 8 + rng.str().size() + 8 + len * 8 + 8 + sim.impl().energyHistory.size() * 16;
-  const std::size_t balance = v2.size() - tail - 40;
+  const std::size_t rngRadii = 8 + rng.str().size() + 8 + len * 8, bodies = 2 * (8 + len * 8);
+  const std::size_t history = 8 + sim.impl().energyHistory.size() * 16;
+  const std::size_t balance = v2.size() - rngRadii - bodies - history - 40;
   v1.insert(v1.end(), v2.begin() + static_cast<std::ptrdiff_t>(pos + 8 + len * 8),
             v2.begin() + static_cast<std::ptrdiff_t>(balance));
-  v1.insert(v1.end(), v2.begin() + static_cast<std::ptrdiff_t>(balance + 40), v2.end());
+  v1.insert(v1.end(), v2.begin() + static_cast<std::ptrdiff_t>(balance + 40),
+            v2.begin() + static_cast<std::ptrdiff_t>(balance + 40 + rngRadii));
+  v1.insert(v1.end(), v2.end() - static_cast<std::ptrdiff_t>(history), v2.end());
   const std::uint32_t one = 1;
   std::memcpy(v1.data(), &one, 4);
   const Simulation back = Simulation::deserialize(v1);

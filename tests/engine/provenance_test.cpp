@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: MIT
 // Issue 12, item 4: every file the project writes names the code that made it: the git commit with its
-// "-dirty" flag and the build type (gran/io/build_info.hpp), one test per format. The LAMMPS dump format has
-// no comment field; a dump is named by the run.json beside it (RunManifest below). Checkpoints are binary
-// state for resuming; the run.json or the GUI's own export records name their build.
+// "-dirty" flag and the build type (gran/io/build_info.hpp), one test per format. The LAMMPS dump has no comment
+// lines: the build rides on its ITEM: UNITS line (LAMMPS's read_dump accepts it: tests/interop). Checkpoints
+// (container version 2) carry a provenance block before the state.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
 
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -115,6 +116,56 @@ TEST(Provenance, LammpsDeck) {
   // The data file still reads back (the title line is free text to LAMMPS and to our reader).
   EXPECT_NO_THROW(importLammpsData(dir + "/chute.data", smallPile()));
   fs::remove_all(dir);
+}
+
+TEST(Provenance, LammpsDumpFrame) {
+  Simulation sim(smallPile());
+  std::istringstream in(lammpsDumpFrame(sim));
+  std::string item, units;
+  std::getline(in, item);
+  std::getline(in, units);
+  EXPECT_EQ(item, "ITEM: UNITS");
+  EXPECT_EQ(units, "si " + programId());
+  EXPECT_NE(units.find(buildInfo().commit.substr(0, 12)), std::string::npos);
+}
+
+// The checkpoint's provenance block: the build that wrote it, as JSON; a version-1 file (no block) still loads
+// and has none; a block longer than its payload is refused, naming the file.
+TEST(Provenance, CheckpointContainer) {
+  Simulation sim(smallPile());
+  const std::vector<unsigned char> bytes = checkpointBytes(sim);
+  const auto prov = nlohmann::json::parse(checkpointProvenance(bytes, "'a.chk'"));
+  EXPECT_EQ(prov.at("program"), programId());
+  EXPECT_EQ(prov.at("git_commit"), gitDescription());
+  EXPECT_EQ(prov.at("build_type"), buildInfo().buildType);
+  EXPECT_EQ(checkpointFromBytes(bytes, "'a.chk'").stateHash(), sim.stateHash());
+  // Version 1: the state alone after the 28-byte header.
+  std::uint32_t len;
+  std::memcpy(&len, bytes.data() + 28, 4);
+  std::vector<unsigned char> v1(bytes.begin(), bytes.begin() + 28);
+  v1.insert(v1.end(), bytes.begin() + 32 + len, bytes.end());
+  const std::uint32_t one = 1;
+  const std::uint64_t size = v1.size() - 28;
+  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a 64, as the container
+  for (std::size_t i = 28; i < v1.size(); ++i) h = (h ^ v1[i]) * 1099511628211ULL;
+  std::memcpy(v1.data() + 8, &one, 4);
+  std::memcpy(v1.data() + 12, &size, 8);
+  std::memcpy(v1.data() + 20, &h, 8);
+  EXPECT_EQ(checkpointProvenance(v1, "'v1.chk'"), "");
+  EXPECT_EQ(checkpointFromBytes(v1, "'v1.chk'").stateHash(), sim.stateHash());
+  // A provenance length beyond the payload (with a correct checksum) is refused.
+  auto bad = bytes;
+  const std::uint32_t huge = 1u << 20;
+  std::memcpy(bad.data() + 28, &huge, 4);
+  h = 1469598103934665603ULL;
+  for (std::size_t i = 28; i < bad.size(); ++i) h = (h ^ bad[i]) * 1099511628211ULL;
+  std::memcpy(bad.data() + 20, &h, 8);
+  try {
+    checkpointFromBytes(bad, "'bad.chk'");
+    ADD_FAILURE() << "accepted a provenance block longer than the file";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("'bad.chk': the provenance block"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Provenance, XyzFrame) {

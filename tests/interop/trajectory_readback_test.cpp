@@ -8,6 +8,7 @@
 #include <regex>
 #include <sstream>
 
+#include "gran/io/build_info.hpp"
 #include "gran/io/lammps.hpp"
 #include "gran/io/presets.hpp"
 #include "gran/io/runner.hpp"
@@ -84,6 +85,15 @@ TEST(LammpsDump, ParsesAndLammpsReadDumpAcceptsIt) {
   std::istringstream in(gran::lammpsDumpFrame(sim));
   std::string line;
   std::map<std::string, std::string> items;
+  std::getline(in, line);
+  ASSERT_EQ(line, "ITEM: UNITS");
+  std::getline(in, line);
+  EXPECT_EQ(line, "si " + gran::programId());  // the build that wrote it (issue 12)
+  EXPECT_NE(line.find(gran::buildInfo().buildType), std::string::npos);
+  std::getline(in, line);
+  ASSERT_EQ(line, "ITEM: TIME");
+  std::getline(in, line);
+  EXPECT_DOUBLE_EQ(std::stod(line), sim.time());
   std::getline(in, line);
   ASSERT_EQ(line, "ITEM: TIMESTEP");
   std::getline(in, line);

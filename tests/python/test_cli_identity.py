@@ -48,7 +48,8 @@ def test_run_series_equals_energy_csv(cli, tmp_path, small):
     for col, key in [("t[s]", "time"), ("E_tr[J]", "translational"), ("E_rot[J]", "rotational"),
                      ("E_pot[J]", "potential"), ("E_el[J]", "elastic"), ("W_diss[J]", "dissipated"),
                      ("clusters[-]", "clusters"), ("largest_cluster[-]", "largest_cluster"),
-                     ("cluster_fraction[-]", "cluster_fraction")]:
+                     ("cluster_fraction[-]", "cluster_fraction"), ("vx_mean[m/s]", "vx_mean"),
+                     ("p_x[kg*m/s]", "p_x"), ("p_z[kg*m/s]", "p_z")]:
         np.testing.assert_array_equal(series[key], expected[col], err_msg=col)
 
 

@@ -82,6 +82,22 @@ template <class C>
   return ov.touch;
 }
 
+/// The first stage for a flat wall z = zw with unit normal (0, normal), normal = +-1 (params.hpp WallParams):
+/// the wall is a fixed disk of infinite radius, so the overlap is r_i minus the centre's distance from the
+/// line, n is the wall's normal and the wall's lever arm is 0 (it never spins; an infinite r_j times
+/// omega_j = 0 would be 0/0).
+template <class C>
+[[gnu::always_inline]] inline bool wallGeometry(double zi, double zw, double normal, double ri, ContactGeometry& g) {
+  const double dist = normal * (zi - zw);
+  const bool touch = dist < ri;
+  g.xi = touch ? ri - dist : 0.0;
+  g.nx = 0.0;
+  g.nz = normal;
+  g.li = C::contactLever ? ri - 0.5 * g.xi : ri;
+  g.lj = 0.0;
+  return touch;
+}
+
 /// The law's second stage: forces, torques and power from the geometry and the relative motion. Every
 /// output is selected to 0 when the pair does not touch.
 template <class C>
@@ -153,6 +169,31 @@ inline ContactResult evaluateContact(const ContactInput& in, const ContactLaw& l
     case 5: r.touching = contactLaw<LawOptions<true, false, true>>(in, k, r); break;
     case 6: r.touching = contactLaw<LawOptions<true, true, false>>(in, k, r); break;
     default: r.touching = contactLaw<LawOptions<true, true, true>>(in, k, r); break;
+  }
+  return r;
+}
+
+/// The law against a flat wall (wallGeometry) with its options chosen at run time (the inspector, tests).
+inline ContactResult evaluateWallContact(double zi, double zw, double normal, double ri, double vx, double vz,
+                                         double wi, double meff, const ContactLaw& law) {
+  const ContactConstants k{law.kN, law.gammaN, law.gammaS, law.mu};
+  ContactResult r;
+  auto run = [&](auto opts) {
+    using C = decltype(opts);
+    ContactGeometry g;
+    r.touching = wallGeometry<C>(zi, zw, normal, ri, g);
+    contactForces<C>(g, r.touching, vx, vz, wi, 0.0, meff, k, r);
+  };
+  const int key = (law.literal ? 4 : 0) | (law.contactLever ? 2 : 0) | (law.clamp ? 1 : 0);
+  switch (key) {
+    case 0: run(LawOptions<false, false, false>{}); break;
+    case 1: run(LawOptions<false, false, true>{}); break;
+    case 2: run(LawOptions<false, true, false>{}); break;
+    case 3: run(LawOptions<false, true, true>{}); break;
+    case 4: run(LawOptions<true, false, false>{}); break;
+    case 5: run(LawOptions<true, false, true>{}); break;
+    case 6: run(LawOptions<true, true, false>{}); break;
+    default: run(LawOptions<true, true, true>{}); break;
   }
   return r;
 }

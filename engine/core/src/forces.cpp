@@ -4,7 +4,7 @@
 //     vectorised slot loop (contact_slots.hpp), which stores its force, torques and power and reduces the
 //     chunk's largest overlap and contact count;
 //  2. every disk sums gravity, its own slots in ascending order, its fixed-disk slots, the very large fixed
-//     disks, and the reactions of the pairs where it is the partner, in ascending owner order; then the
+//     disks, the walls, and the reactions of the pairs where it is the partner, in ascending owner order; then the
 //     step's corrector runs on the chunk (the `tail` callback), while its data are in cache.
 // Both phases are split into fixed chunks of disks (phase 1 takes the slots those disks own) and run on the
 // pool (thread_pool.hpp); scalar sums (dissipated power, contact count) are reduced chunk by chunk in chunk
@@ -135,6 +135,21 @@ void gatherChunk(Simulation::Impl& m, const detail::ContactConstants& law, int c
           tq[i] += tio;
         }
       }
+    }
+  }
+  // Flat walls (scenario version 2): the same law's second stage on the wall's geometry (contact_law.hpp).
+  for (const WallParams& w : m.p.walls) {
+    for (int i = i0; i < i1; ++i) {
+      detail::ContactGeometry g;
+      if (!detail::wallGeometry<Law>(s.Z[0][i], w.z, w.normal, c.radius[i], g)) continue;
+      detail::ContactOutput o;
+      detail::contactForces<Law>(g, true, m.vx[i], m.vz[i], m.om[i], 0.0, c.meffBed[i], law, o);
+      fx[i] += o.fx;
+      fz[i] += o.fz;
+      tq[i] += o.ti;
+      sums.maxXi = std::max(sums.maxXi, o.xi);
+      sums.diss += o.dissipation;
+      ++sums.contacts;
     }
   }
   for (std::uint32_t q = m.nbIncoming.start[i0], e = m.nbIncoming.start[i1]; q < e; ++q) {

@@ -14,9 +14,8 @@ std::vector<DiskContact> contactsOf(const Simulation& sim, int index) {
   const SimParams& p = sim.params();
   const double L = sim.length();
   const auto i = std::size_t(index);
-  // Mass scales with area, M at radius R (physics.md §1.4); M_eff as in the step (physics.md §1.3).
-  auto mass = [&](double r) { return p.mass * (r / p.radius) * (r / p.radius); };
-  const double mi = mass(d.radius[i]);
+  // Each disk's own mass (the scenario's rule unless given per disk); M_eff as in the step (physics.md §1.3).
+  const double mi = d.mass[i];
   const double meffBed = p.contact.bedMass == BedMassRule::Literal ? 0.5 * mi : mi;
   const detail::ContactLaw law{p.contact.kN,
                                p.contact.gammaN,
@@ -33,7 +32,7 @@ std::vector<DiskContact> contactsOf(const Simulation& sim, int index) {
   };
   for (std::size_t j = 0; j < d.x.size(); ++j) {
     if (j == i) continue;
-    const double mj = mass(d.radius[j]);
+    const double mj = d.mass[j];
     add(false, int(j),
         {minImage(d.x[i] - d.x[j]), d.z[i] - d.z[j], d.vx[i] - d.vx[j], d.vz[i] - d.vz[j], d.omega[i], d.omega[j],
          d.radius[i], d.radius[j], 1.0 / (1.0 / mi + 1.0 / mj)});
@@ -43,6 +42,12 @@ std::vector<DiskContact> contactsOf(const Simulation& sim, int index) {
     add(true, int(j),
         {minImage(d.x[i] - fixed[j].x), d.z[i] - fixed[j].z, d.vx[i], d.vz[i], d.omega[i], 0.0, d.radius[i],
          fixed[j].radius, meffBed});
+  // Walls (other = the wall's index in params().walls): the step's law on the wall's geometry.
+  for (std::size_t k = 0; k < p.walls.size(); ++k) {
+    const detail::ContactResult o = detail::evaluateWallContact(d.z[i], p.walls[k].z, p.walls[k].normal, d.radius[i],
+                                                                d.vx[i], d.vz[i], d.omega[i], meffBed, law);
+    if (o.touching) out.push_back({true, static_cast<int>(k), o.xi, o.fn, o.ft, o.fx, o.fz, true});
+  }
   return out;
 }
 

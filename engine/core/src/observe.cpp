@@ -11,8 +11,8 @@ namespace gran {
 EnergySample energySample(const Simulation& sim) {
   const Energies e = sim.energies();
   const ClusterSummary& cl = sim.clusters();
-  return {sim.stepCount(), sim.time(),   e.translational, e.rotational, e.potential,
-          e.elastic,       e.dissipated, cl.count,        cl.largest,   cl.fraction};
+  return {sim.stepCount(), sim.time(), e.translational, e.rotational, e.potential, e.elastic, e.dissipated,
+          cl.count,        cl.largest, cl.fraction,     e.meanVx,     e.px,        e.pz};
 }
 
 StepResult stepObserved(Simulation& sim, std::int64_t untilStep, std::span<Sampler* const> samplers,

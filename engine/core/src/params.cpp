@@ -29,6 +29,13 @@ double SimParams::requestedLength() const {
   return 50.0 * radius * std::max(count, 1) / 400.0;
 }
 
+int SimParams::scenarioVersion() const {
+  if (!walls.empty()) return 2;
+  for (const auto& q : particles)
+    if (q.hasBody()) return 2;
+  return 1;
+}
+
 void SimParams::validate() const {
   if (particles.empty()) checkRange("n", n, 1, 5'000'000);
   checkRange("radius", radius, 1e-6, 1e6);
@@ -80,6 +87,16 @@ void SimParams::validate() const {
       else
         checkRange((f + ".radius").c_str(), q.radius, 0.01 * radius, 100 * radius);
     }
+    // Version-2 body keys: a fixed disk never moves, so it has no mass or inertia to give.
+    if (q.fixed && q.hasBody())
+      throw ValidationError(f + ": mass, inertia and fixed_rotation apply to mobile disks only (this one is fixed)");
+    if (q.mass != 0) checkRange((f + ".mass").c_str(), q.mass, 1e-9, 1e9);
+    if (q.inertia != 0) checkRange((f + ".inertia").c_str(), q.inertia, 1e-30, 1e30);
+    if (q.fixedRotation && q.inertia != 0)
+      throw ValidationError(f + ": give inertia or fixed_rotation, not both (fixed_rotation is an infinite inertia)");
+    if (q.fixedRotation && q.omega != 0)
+      throw ValidationError(f + ".omega = " + std::to_string(q.omega) +
+                            ": a disk with fixed_rotation never spins; allowed omega = 0");
     const double speed = std::hypot(q.vx, q.vz);
     if (!q.fixed && speed * dt > maxStep) {
       std::ostringstream os;
@@ -89,6 +106,13 @@ void SimParams::validate() const {
       throw ValidationError(os.str());
     }
   }
+  for (std::size_t k = 0; k < walls.size(); ++k) {
+    const std::string f = "walls[" + std::to_string(k) + "]";
+    checkRange((f + ".z").c_str(), walls[k].z, -1e12, 1e12);
+    if (walls[k].normal != 1 && walls[k].normal != -1)
+      fail(f + ".normal", walls[k].normal, "+1 (flow above the wall) or -1 (flow below it)");
+  }
+  if (walls.size() > 64) fail("walls (count)", static_cast<double>(walls.size()), "[0, 64]");
   if (!particles.empty()) {
     bool anyMobile = false;
     for (const auto& q : particles) anyMobile |= !q.fixed;

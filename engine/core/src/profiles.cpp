@@ -55,7 +55,7 @@ void ProfileAccumulator::add(const Simulation& sim) {
   for (std::size_t i = 0; i < d.x.size(); ++i) {
     const double z = d.z[i], r = d.radius[i];
     if (!std::isfinite(z) || z + r <= 0.0) continue;
-    const double m = mass0 * (r / R) * (r / R);
+    const double m = i < d.mass.size() ? d.mass[i] : mass0 * (r / R) * (r / R);
     // Area into every bin the disk touches (h >= 0 only). The bin indices are compared in double before any
     // conversion (issue 11: a disk far up at a fine bin width made an out-of-range index).
     if ((z + r) / w >= static_cast<double>(kMaxBins)) {

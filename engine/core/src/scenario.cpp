@@ -160,6 +160,8 @@ json parseStrictJson(const std::string& text) {
 SimParams parseScenario(const std::string& text, const SimParams& base) {
   const json root = parseStrictJson(text);
   SimParams p = base;
+  int declaredVersion = 0;  // 0: not given
+  std::string v2Key;        // the first version-2 key met, for the message when the file says version 1
   auto num = [](double& dst) { return [&dst](const json& v, const std::string& k) { dst = number(v, k); }; };
   auto flag = [](bool& dst) { return [&dst](const json& v, const std::string& k) { dst = boolean(v, k); }; };
   Handlers contact = {
@@ -207,7 +209,9 @@ SimParams parseScenario(const std::string& text, const SimParams& base) {
        [](const json& v, const std::string& k) {
          if (!v.is_string() || v.get<std::string>() != "chute-scenario") bad(k, "expected \"chute-scenario\"");
        }},
-      {"version", [](const json& v, const std::string& k) { integer(v, k, 1, 1); }},
+      // Version 2 added walls and the particles' mass, inertia and fixed_rotation; version 1 reads as before.
+      {"version",
+       [&](const json& v, const std::string& k) { declaredVersion = static_cast<int>(integer(v, k, 1, 2)); }},
       {"name",
        [](const json& v, const std::string& k) {
          if (!v.is_string()) bad(k, "expected a string");
@@ -265,13 +269,43 @@ SimParams parseScenario(const std::string& text, const SimParams& base) {
            Handlers h = {{"x", num(q.x)},         {"z", num(q.z)},           {"vx", num(q.vx)},       {"vz", num(q.vz)},
                          {"omega", num(q.omega)}, {"radius", num(q.radius)}, {"fixed", flag(q.fixed)}};
            const std::string key = k + "[" + std::to_string(i) + "]";
+           auto v2 = [&](auto inner) {
+             return [&, inner](const json& val, const std::string& kk) {
+               if (v2Key.empty()) v2Key = kk;
+               inner(val, kk);
+             };
+           };
+           h["mass"] = v2(num(q.mass));
+           h["inertia"] = v2(num(q.inertia));
+           h["fixed_rotation"] = v2(flag(q.fixedRotation));
            object(v[i], key, h);
            if (!v[i].contains("x") || !v[i].contains("z")) bad(key, "needs at least \"x\" and \"z\"");
            p.particles.push_back(q);
          }
        }},
   };
+  top["walls"] = [&](const json& v, const std::string& k) {
+    if (v2Key.empty()) v2Key = k;
+    if (!v.is_array()) bad(k, std::string("expected an array of walls, got ") + typeName(v));
+    p.walls.clear();
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      WallParams w;
+      const std::string key = k + "[" + std::to_string(i) + "]";
+      Handlers h = {{"z", num(w.z)}, {"normal", [&](const json& val, const std::string& kk) {
+                                        w.normal = static_cast<int>(integer(val, kk, -1, 1));
+                                        if (w.normal == 0)
+                                          bad(kk, "0 is not allowed: +1 (flow above the wall) or -1 (flow below it)");
+                                      }}};
+      object(v[i], key, h);
+      if (!v[i].contains("z")) bad(key, "needs \"z\" (the height of the wall's surface)");
+      p.walls.push_back(w);
+    }
+  };
   object(root, "", top);
+  if (declaredVersion == 1 && !v2Key.empty())
+    bad(v2Key,
+        "needs \"version\": 2 (version 1 scenarios have no walls and no per-particle mass, inertia or "
+        "fixed_rotation)");
   // contact.restitution is an alternative input to contact.gamma_n (issue 16): one of the two, not both.
   if (root.contains("contact") && root["contact"].is_object()) {
     const json& c = root["contact"];
@@ -304,7 +338,7 @@ SimParams loadScenario(const std::string& path, const SimParams& base) {
 std::string scenarioToJson(const SimParams& p, int indent) {
   json j;
   j["format"] = "chute-scenario";
-  j["version"] = 1;
+  j["version"] = p.scenarioVersion();
   j["n"] = p.n;
   j["radius"] = p.radius;
   j["mass"] = p.mass;
@@ -347,6 +381,10 @@ std::string scenarioToJson(const SimParams& p, int indent) {
   j["profile"] = {
       {"bin_width", p.profile.binWidth}, {"window", p.profile.window}, {"sample_interval", p.profile.sampleInterval}};
   j["seed"] = p.seed;
+  if (!p.walls.empty()) {
+    j["walls"] = json::array();
+    for (const auto& w : p.walls) j["walls"].push_back({{"z", w.z}, {"normal", w.normal}});
+  }
   // Both forms of the normal damping, whichever was the input (gran/core/restitution.hpp).
   j["derived"] = {
       {"gamma_n", p.contact.gammaN}, {"restitution", restitutionOf(p)}, {"restitution_speed", restitutionSpeed(p)}};
@@ -357,14 +395,19 @@ std::string scenarioToJson(const SimParams& p, int indent) {
   std::string arr = indent >= 0 ? ",\n" + std::string(static_cast<std::size_t>(indent), ' ') + "\"particles\": [\n"
                                 : std::string(",\"particles\":[");
   arr.reserve(arr.size() + p.particles.size() * 120);
-  char buf[320];
+  char buf[512], body[160];
   for (std::size_t i = 0; i < p.particles.size(); ++i) {
     const auto& q = p.particles[i];
+    // The version-2 keys only where given, so a version-1 particle line is unchanged.
+    body[0] = '\0';
+    if (q.hasBody())
+      std::snprintf(body, sizeof body, ", \"mass\": %.17g, \"inertia\": %.17g, \"fixed_rotation\": %s", q.mass,
+                    q.inertia, q.fixedRotation ? "true" : "false");
     std::snprintf(buf, sizeof buf,
                   "%s{\"x\": %.17g, \"z\": %.17g, \"vx\": %.17g, \"vz\": %.17g, \"omega\": %.17g, \"radius\": "
-                  "%.17g, \"fixed\": %s}%s",
+                  "%.17g, \"fixed\": %s%s}%s",
                   indent >= 0 ? std::string(static_cast<std::size_t>(2 * indent), ' ').c_str() : "", q.x, q.z, q.vx,
-                  q.vz, q.omega, q.radius, q.fixed ? "true" : "false",
+                  q.vz, q.omega, q.radius, q.fixed ? "true" : "false", body,
                   i + 1 < p.particles.size() ? (indent >= 0 ? ",\n" : ",") : (indent >= 0 ? "\n" : ""));
     arr += buf;
   }

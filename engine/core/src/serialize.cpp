@@ -14,8 +14,10 @@ namespace gran {
 namespace {
 
 // Version 2: the wrap counters are 64-bit (issue 11: a 32-bit counter could overflow) and the energy balance's
-// reference is stored. Version 1 is still read.
-constexpr std::uint32_t kStateVersion = 2;
+// reference is stored. Version 3: every disk's mass and inverse moment of inertia follow its radius (scenario
+// version 2 gives them per disk). Versions 1 and 2 are still read; their disks get the scenario's rules, as
+// when they were written.
+constexpr std::uint32_t kStateVersion = 3;
 
 class Writer {
 public:
@@ -167,6 +169,8 @@ std::vector<unsigned char> Simulation::serialize() const {
   dynamic(w, s, angle);
   w.str(rngText(m.s.rng));
   w.vec(m.c.radius);
+  w.vec(m.c.mass);
+  w.vec(m.c.invInertia);
   w.vec(m.energyHistory);
   return w.out;
 }
@@ -175,8 +179,8 @@ Simulation Simulation::deserialize(const std::vector<unsigned char>& bytes) {
   Reader r(bytes);
   std::uint32_t version;
   r.pod(version);
-  if (version != kStateVersion && version != 1)
-    throw std::runtime_error("state: format version " + std::to_string(version) + " is not supported (expected 1 or " +
+  if (version < 1 || version > kStateVersion)
+    throw std::runtime_error("state: format version " + std::to_string(version) + " is not supported (expected 1 to " +
                              std::to_string(kStateVersion) + ")");
   r.legacyWraps = version == 1;
   auto impl = std::make_unique<Impl>();
@@ -200,6 +204,11 @@ Simulation Simulation::deserialize(const std::vector<unsigned char>& bytes) {
   is >> s.rng;
   if (!is) throw std::runtime_error("state: bad random-number state");
   r.vec(m.c.radius);
+  const bool bodies = version >= 3;
+  if (bodies) {
+    r.vec(m.c.mass);
+    r.vec(m.c.invInertia);
+  }
   r.vec(m.energyHistory);
   if (!r.done()) throw std::runtime_error("state: trailing bytes");
   const auto n = static_cast<std::uint64_t>(std::max(s.n, 0));
@@ -209,6 +218,20 @@ Simulation Simulation::deserialize(const std::vector<unsigned char>& bytes) {
     for (std::size_t i = 0; i < n; ++i)
       m.c.rMax = std::max(m.c.rMax, std::isfinite(m.c.radius[i]) ? m.c.radius[i] : 0.0);
   m.validateRestored();
+  if (!bodies) {
+    m.ruleBodies();
+  } else {
+    if (m.c.mass.size() != n || m.c.invInertia.size() != n)
+      throw ValidationError(
+          "state field 'mass': the per-disk masses and inertias do not hold n = " + std::to_string(n) + " values");
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!(m.c.mass[i] >= 1e-9 && m.c.mass[i] <= 1e9))
+        throw ValidationError("state field 'mass[" + std::to_string(i) + "]': is outside [1e-9, 1e9] kg");
+      if (!(m.c.invInertia[i] >= 0 && std::isfinite(m.c.invInertia[i])))
+        throw ValidationError("state field 'inverse_inertia[" + std::to_string(i) +
+                              "]': is not a finite number >= 0 (0: fixed_rotation)");
+    }
+  }
   m.vx.assign(n, 0.0);
   m.vz.assign(n, 0.0);
   m.om.assign(n, 0.0);

@@ -42,24 +42,37 @@ void Simulation::Impl::setGravity() {
   c.gz = -p.gravity * std::cos(p.angle);
 }
 
-void Simulation::Impl::initConstants() {
+detail::Body Simulation::Impl::ruleBody(double r) const {
+  // Same material: mass scales with area (2D), M at radius R; I by the scenario's rule (physics.md §1.4).
+  const double iFactor = p.inertia == Inertia::Disk ? 0.5 : 0.4;
+  const double m = p.mass * (r / p.radius) * (r / p.radius);
+  return {m, 1.0 / (iFactor * m * r * r)};
+}
+
+void Simulation::Impl::ruleBodies() {
   const auto n = static_cast<std::size_t>(s.n);
   c.mass.resize(n);
-  c.invMass.resize(n);
   c.invInertia.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const detail::Body b = ruleBody(c.radius[i]);
+    c.mass[i] = b.mass;
+    c.invInertia[i] = b.invInertia;
+  }
+}
+
+void Simulation::Impl::initConstants() {
+  // c.radius, c.mass and c.invInertia are per disk (set with the disks, stored in checkpoints); the rest is
+  // derived from them and the parameters.
+  const auto n = static_cast<std::size_t>(s.n);
+  c.invMass.resize(n);
   c.meffBed.resize(n);
-  const double iFactor = p.inertia == Inertia::Disk ? 0.5 : 0.4;  // physics.md §1.4
   c.rMax = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const double r = c.radius[i];
-    // Same material: mass scales with area (2D), M at radius R.
-    const double m = p.mass * (r / p.radius) * (r / p.radius);
-    c.mass[i] = m;
+    const double m = c.mass[i];
     c.invMass[i] = 1.0 / m;
-    c.invInertia[i] = 1.0 / (iFactor * m * r * r);
     // physics.md §1.3: literal M_eff = M/2 for every contact; physical M_eff = m for a fixed partner.
     c.meffBed[i] = p.contact.bedMass == BedMassRule::Literal ? 0.5 * m : m;
-    c.rMax = std::max(c.rMax, r);
+    c.rMax = std::max(c.rMax, c.radius[i]);
   }
   c.Rs = p.bed.radiusRatio * p.radius;
   c.uniformMeff = n > 0 ? 0.5 * c.mass[0] : 0.0;
@@ -117,6 +130,7 @@ void Simulation::Impl::buildLattice() {
     s.X[0][i] = x;
     s.Z[0][i] = z;
   }
+  ruleBodies();
 }
 
 void Simulation::Impl::buildExplicit() {
@@ -124,6 +138,8 @@ void Simulation::Impl::buildExplicit() {
   for (const auto& q : p.particles) n += q.fixed ? 0 : 1;
   s.n = n;
   c.radius.clear();
+  c.mass.clear();
+  c.invInertia.clear();
   allocate();
   int i = 0;
   for (const auto& q : p.particles) {
@@ -135,6 +151,14 @@ void Simulation::Impl::buildExplicit() {
       continue;
     }
     c.radius.push_back(r);
+    // Scenario version 2: the particle's own mass and inertia where given, else the rules.
+    const detail::Body rule = ruleBody(r);
+    const double mass = q.mass > 0 ? q.mass : rule.mass;
+    const double iFactor = p.inertia == Inertia::Disk ? 0.5 : 0.4;
+    double invI = q.inertia > 0 ? 1.0 / q.inertia : (q.mass > 0 ? 1.0 / (iFactor * mass * r * r) : rule.invInertia);
+    if (q.fixedRotation) invI = 0.0;  // infinite inertia: no torque turns it (omega is 0, checked by validate)
+    c.mass.push_back(mass);
+    c.invInertia.push_back(invI);
     s.X[0][i] = q.x - s.length * std::floor(q.x / s.length);
     s.Z[0][i] = q.z;
     s.X[1][i] = q.vx * s.dt;
@@ -153,7 +177,7 @@ void Simulation::Impl::checkExplicitParticles() {
   if (ov.coincident || ov.ratio > p.guard.maxOverlap) {
     const bool bedPartner = ov.jFixed && ov.j < s.bedCount;
     ov.i = mobileIdx[static_cast<std::size_t>(ov.i)];
-    if (!bedPartner)
+    if (!bedPartner && !ov.jWall)
       ov.j = ov.jFixed ? fixedIdx[static_cast<std::size_t>(ov.j)] : mobileIdx[static_cast<std::size_t>(ov.j)];
     throw ValidationError(overlapMessage(ov, "particles", bedPartner ? "bed disk" : "particles"));
   }
@@ -451,6 +475,15 @@ const std::vector<FixedDisk>& Simulation::fixedDisks() const {
   return m.fixedCache;
 }
 
+bool Simulation::bodiesByRule() const {
+  const Impl& m = *m_impl;
+  for (int i = 0; i < m.s.n; ++i) {
+    const detail::Body b = m.ruleBody(m.c.radius[i]);
+    if (b.mass != m.c.mass[i] || b.invInertia != m.c.invInertia[i]) return false;
+  }
+  return true;
+}
+
 Energies Simulation::energies() const { return m_impl->energies(); }
 
 Energies Simulation::Impl::energies() const {
@@ -462,7 +495,10 @@ Energies Simulation::Impl::energies() const {
     const double vxi = s.X[1][i] * invDt, vzi = s.Z[1][i] * invDt, w = s.W[1][i] * invDt;
     const double mi = m.c.mass[i];
     e.translational += 0.5 * mi * (vxi * vxi + vzi * vzi);
-    e.rotational += 0.5 * w * w / m.c.invInertia[i];
+    e.px += mi * vxi;
+    e.pz += mi * vzi;
+    e.meanVx += vxi;
+    if (m.c.invInertia[i] > 0) e.rotational += 0.5 * w * w / m.c.invInertia[i];  // 0: fixed_rotation, w = 0
     const double xu = s.X[0][i] + s.wraps[i] * s.length;
     e.potential += mi * m.p.gravity * (s.Z[0][i] * ca + xu * sa);
   }
@@ -487,7 +523,14 @@ Energies Simulation::Impl::energies() const {
         add(detail::minImage(s.X[0][i] - s.fixX[j], L, hL), s.Z[0][i] - s.fixZ[j], m.c.radius[i] + s.fixR[j]);
     }
   }
+  // Walls: the same potential of the overlap along the wall's normal (contact_law.hpp, wallGeometry).
+  for (const WallParams& w : m.p.walls)
+    for (int i = 0; i < s.n; ++i) {
+      const double xi = m.c.radius[i] - w.normal * (s.Z[0][i] - w.z);
+      if (xi > 0) e.elastic += detail::elasticEnergy(k, xi);
+    }
   e.dissipated = s.dissipated;
+  if (s.n > 0) e.meanVx /= s.n;
   return e;
 }
 
@@ -507,6 +550,12 @@ void Simulation::particles(ParticleData& out) const {
   }
   out.phi.assign(s.W[0].begin(), s.W[0].end());
   out.radius.assign(m_impl->c.radius.begin(), m_impl->c.radius.end());
+  out.mass.assign(m_impl->c.mass.begin(), m_impl->c.mass.end());
+  out.inertia.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double inv = m_impl->c.invInertia[i];
+    out.inertia[i] = inv > 0 ? 1.0 / inv : std::numeric_limits<double>::infinity();
+  }
   out.id.resize(n);
   for (std::size_t i = 0; i < n; ++i) out.id[i] = static_cast<std::int64_t>(i);
 }

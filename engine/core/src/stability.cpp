@@ -122,6 +122,17 @@ Stability Simulation::Impl::stability() const {
       for (const auto j : bigFixed) fixedContact(j);
     }
   }
+  // Walls: a fixed disk of infinite radius (physics.md §1.3); the overlap along the wall's normal.
+  for (const WallParams& wall : p.walls)
+    for (int i = 0; i < n; ++i) {
+      const double xi = c.radius[i] - wall.normal * (z[i] - wall.z);
+      if (!(xi > 0)) continue;
+      const double cn = cp.gammaN * c.meffBed[i], kn = 1.5 * cp.kN * std::sqrt(xi);
+      lam[i] += cn * c.invMass[i];
+      w2[i] += kn * c.invMass[i];
+      const double ri = c.radius[i];
+      lamT = std::max(lamT, cp.gammaS * c.meffBed[i] * (c.invMass[i] + ri * ri * c.invInertia[i]));
+    }
   for (int i = 0; i < n; ++i) {
     st.lambdaNow = std::max(st.lambdaNow, lam[i]);
     st.omegaNow = std::max(st.omegaNow, std::sqrt(w2[i]));

@@ -52,7 +52,14 @@ struct DynamicState {
   double timeAt(std::int64_t k) const { return timeBase + static_cast<double>(k - stepBase) * dt; }
 };
 
-/// Per-particle constants (derived from parameters and radii; not evolving).
+/// A mobile disk's mass [kg] and inverse moment of inertia [1/(kg m^2)] (0: fixed_rotation).
+struct Body {
+  double mass, invInertia;
+};
+
+/// Per-particle constants (not evolving). radius, mass and invInertia are the disk's own (a checkpoint stores
+/// them; scenario version 2 may give mass and inertia per disk); the rest is derived from them by
+/// initConstants(). Arrays are in the state's disk order: whatever reorders the disks reorders these too.
 struct Constants {
   std::vector<double> radius, mass, invMass, invInertia, meffBed;
   double gx = 0, gz = 0;   // gravity [m/s^2]
@@ -122,6 +129,12 @@ struct Simulation::Impl {
   mutable std::int64_t fixedCacheVersion = -1;
 
   // simulation.cpp
+  /// The mass and inverse inertia of a disk of radius r by the scenario's rules (M at R scaled with area;
+  /// the `inertia` rule).
+  detail::Body ruleBody(double r) const;
+  /// c.mass and c.invInertia of every disk by the rules (the lattice; checkpoints of version 1 and 2).
+  void ruleBodies();
+  /// The constants derived from c.radius, c.mass, c.invInertia and the parameters.
   void initConstants();
   void buildFixedFromBed(double roughness);
   void buildLattice();
@@ -168,6 +181,7 @@ struct Simulation::Impl {
     int i = -1, j = -1;  ///< the pair: mobile i, and mobile or fixed j
     bool jFixed = false;
     bool coincident = false;  ///< centres (numerically) on top of each other: the contact normal is 0/0
+    bool jWall = false;       ///< j is a wall (params().walls[j])
   };
   /// The deepest overlap of the current positions, exact (its own grid, no skin, no neighbour rows).
   Overlap deepestOverlap() const;

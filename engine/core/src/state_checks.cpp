@@ -77,6 +77,12 @@ Simulation::Impl::Overlap Simulation::Impl::deepestOverlap() const {
     for (int i = 0; i < n; ++i)
       test(i, detail::minImage(x[i] - s.fixX[k], L, hL), z[i] - s.fixZ[k], c.radius[i] + s.fixR[k], static_cast<int>(k),
            true);
+  for (std::size_t k = 0; k < p.walls.size(); ++k)
+    for (int i = 0; i < n; ++i) {
+      const double xi = c.radius[i] - p.walls[k].normal * (z[i] - p.walls[k].z);
+      if (xi > 0 && !worst.coincident && xi / c.Rs > worst.ratio)
+        worst = {xi / c.Rs, i, static_cast<int>(k), false, false, true};
+    }
   return worst;
 }
 
@@ -84,7 +90,10 @@ std::string Simulation::Impl::overlapMessage(const Overlap& o, const std::string
                                              const std::string& fixedName) const {
   std::ostringstream os;
   const std::string a = mobileName + "[" + std::to_string(o.i) + "]";
-  const std::string b = (o.jFixed ? fixedName : mobileName) + "[" + std::to_string(o.j) + "]";
+  const std::string b = (o.jWall    ? std::string("walls")
+                         : o.jFixed ? fixedName
+                                    : mobileName) +
+                        "[" + std::to_string(o.j) + "]";
   if (o.coincident) {
     os << a << " and " << b << " have the same centre (x = " << num(s.X[0][o.i]) << " m, z = " << num(s.Z[0][o.i])
        << " m): their contact direction is undefined; move one of them";

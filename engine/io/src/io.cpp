@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "gran/core/scenario.hpp"
@@ -45,7 +46,52 @@ void metaLines(std::ostringstream& os, const Metadata& meta, std::size_t extraLi
 }
 
 constexpr char kMagic[8] = {'C', 'H', 'U', 'T', 'E', 'C', 'K', 'P'};
-constexpr std::uint32_t kCheckpointVersion = 1;
+// Container version 2 (issue 12 item 4): the payload starts with the provenance of the build that wrote the
+// file (u32 length, then JSON text: program, git_commit with -dirty, build_type), then the state
+// (Simulation::serialize). Version 1 (the state only) is still read. Size and checksum cover the whole payload.
+constexpr std::uint32_t kCheckpointVersion = 2;
+constexpr std::size_t kHeader = 8 + 4 + 8 + 8;
+constexpr std::uint32_t kMaxProvenance = 1 << 16;
+
+struct Container {
+  std::uint32_t version;
+  std::string provenance;  // "" in version 1
+  std::size_t stateBegin;  // offset of the state bytes in the file
+};
+
+// Checks magic, version, size and checksum; splits a version-2 payload into provenance and state.
+Container openContainer(const std::vector<unsigned char>& b, const std::string& what) {
+  if (b.size() < kHeader) throw std::runtime_error("checkpoint " + what + ": truncated (no complete header)");
+  if (std::memcmp(b.data(), kMagic, 8) != 0)
+    throw std::runtime_error("checkpoint " + what + ": not a chute checkpoint (bad magic)");
+  std::uint32_t version;
+  std::uint64_t size, sum;
+  std::memcpy(&version, b.data() + 8, 4);
+  std::memcpy(&size, b.data() + 12, 8);
+  std::memcpy(&sum, b.data() + 20, 8);
+  if (version < 1 || version > kCheckpointVersion)
+    throw std::runtime_error("checkpoint " + what + ": format version " + std::to_string(version) +
+                             " is not supported (this build reads versions 1 to " + std::to_string(kCheckpointVersion) +
+                             ")");
+  if (b.size() - kHeader < size)
+    throw std::runtime_error("checkpoint " + what + ": truncated (" + std::to_string(b.size() - kHeader) + " of " +
+                             std::to_string(size) + " payload bytes)");
+  if (b.size() - kHeader > size) throw std::runtime_error("checkpoint " + what + ": trailing bytes after the payload");
+  if (fnv1a(b.data() + kHeader, size) != sum)
+    throw std::runtime_error("checkpoint " + what + ": checksum mismatch (the file is corrupt)");
+  Container c{version, "", kHeader};
+  if (version >= 2) {
+    std::uint32_t len;
+    if (size < 4) throw std::runtime_error("checkpoint " + what + ": truncated (no provenance length)");
+    std::memcpy(&len, b.data() + kHeader, 4);
+    if (len > kMaxProvenance || len > size - 4)
+      throw std::runtime_error("checkpoint " + what + ": the provenance block (" + std::to_string(len) +
+                               " bytes) does not fit the payload");
+    c.provenance.assign(reinterpret_cast<const char*>(b.data() + kHeader + 4), len);
+    c.stateBegin = kHeader + 4 + len;
+  }
+  return c;
+}
 
 }  // namespace
 
@@ -185,11 +231,12 @@ std::string energyCsv(const std::vector<EnergySample>& rows, const Metadata& met
   std::ostringstream os;
   metaLines(os, meta, 0);
   os << "step,t[s],E_tr[J],E_rot[J],E_pot[J],E_el[J],W_diss[J],clusters[-],largest_cluster[-],"
-        "cluster_fraction[-]\n";
+        "cluster_fraction[-],vx_mean[m/s],p_x[kg*m/s],p_z[kg*m/s]\n";
   for (const auto& r : rows)
     os << r.step << ',' << g17(r.time) << ',' << g17(r.translational) << ',' << g17(r.rotational) << ','
        << g17(r.potential) << ',' << g17(r.elastic) << ',' << g17(r.dissipated) << ',' << r.clusters << ','
-       << r.largestCluster << ',' << g17(r.clusterFraction) << '\n';
+       << r.largestCluster << ',' << g17(r.clusterFraction) << ',' << g17(r.meanVx) << ',' << g17(r.px) << ','
+       << g17(r.pz) << '\n';
   return os.str();
 }
 
@@ -210,8 +257,21 @@ std::string profileCsv(const HeightProfile& p, const Metadata& meta, double radi
   return os.str();
 }
 
+std::string checkpointProvenanceText() {
+  const BuildInfo& b = buildInfo();
+  return nlohmann::json{{"program", programId()}, {"git_commit", gitDescription()}, {"build_type", b.buildType}}.dump();
+}
+
 std::vector<unsigned char> checkpointBytes(const Simulation& sim) {
-  const std::vector<unsigned char> payload = sim.serialize();
+  const std::string prov = checkpointProvenanceText();
+  const std::vector<unsigned char> state = sim.serialize();
+  std::vector<unsigned char> payload;
+  payload.reserve(4 + prov.size() + state.size());
+  const auto len = static_cast<std::uint32_t>(prov.size());
+  const auto* lp = reinterpret_cast<const unsigned char*>(&len);
+  payload.insert(payload.end(), lp, lp + 4);
+  payload.insert(payload.end(), prov.begin(), prov.end());
+  payload.insert(payload.end(), state.begin(), state.end());
   std::vector<unsigned char> out(kMagic, kMagic + 8);
   auto put = [&](auto v) {
     const auto* p = reinterpret_cast<const unsigned char*>(&v);
@@ -226,26 +286,13 @@ std::vector<unsigned char> checkpointBytes(const Simulation& sim) {
 
 void saveCheckpoint(const Simulation& sim, const std::string& path) { writeFileAtomic(path, checkpointBytes(sim)); }
 
+std::string checkpointProvenance(const std::vector<unsigned char>& bytes, const std::string& what) {
+  return openContainer(bytes, what).provenance;
+}
+
 Simulation checkpointFromBytes(const std::vector<unsigned char>& b, const std::string& what) {
-  const std::size_t header = 8 + 4 + 8 + 8;
-  if (b.size() < header) throw std::runtime_error("checkpoint " + what + ": truncated (no complete header)");
-  if (std::memcmp(b.data(), kMagic, 8) != 0)
-    throw std::runtime_error("checkpoint " + what + ": not a chute checkpoint (bad magic)");
-  std::uint32_t version;
-  std::uint64_t size, sum;
-  std::memcpy(&version, b.data() + 8, 4);
-  std::memcpy(&size, b.data() + 12, 8);
-  std::memcpy(&sum, b.data() + 20, 8);
-  if (version != kCheckpointVersion)
-    throw std::runtime_error("checkpoint " + what + ": format version " + std::to_string(version) +
-                             " is not supported (this build reads version " + std::to_string(kCheckpointVersion) + ")");
-  if (b.size() - header < size)
-    throw std::runtime_error("checkpoint " + what + ": truncated (" + std::to_string(b.size() - header) + " of " +
-                             std::to_string(size) + " payload bytes)");
-  if (b.size() - header > size) throw std::runtime_error("checkpoint " + what + ": trailing bytes after the payload");
-  if (fnv1a(b.data() + header, size) != sum)
-    throw std::runtime_error("checkpoint " + what + ": checksum mismatch (the file is corrupt)");
-  std::vector<unsigned char> payload(b.begin() + static_cast<std::ptrdiff_t>(header), b.end());
+  const Container c = openContainer(b, what);
+  std::vector<unsigned char> payload(b.begin() + static_cast<std::ptrdiff_t>(c.stateBegin), b.end());
   try {
     return Simulation::deserialize(payload);
   } catch (const ValidationError& e) {

@@ -38,6 +38,13 @@ LammpsDeck lammpsDeck(const Simulation& sim, const LammpsOptions& opt) {
       throw ValidationError(
           "lammps export: mobile disks of different radii are not supported (per-type "
           "coefficients assume one mobile radius)");
+  // Scenario version 2's walls and per-disk bodies have no counterpart in the deck written here (fix wall/gran
+  // and per-atom inertia would be new mappings, untested against chute): refused, never exported wrongly.
+  if (!p.walls.empty()) throw ValidationError("lammps export: walls are not supported (the deck has no fix wall/gran)");
+  if (!sim.bodiesByRule())
+    throw ValidationError(
+        "lammps export: disks with their own mass, inertia or fixed_rotation are not supported (the deck gives "
+        "every mobile disk the scenario's mass and the disk inertia)");
   // LAMMPS's run command takes at most 2^31 - 1 steps (and its intervals are 32-bit as well).
   constexpr std::int64_t kMaxRun = 2147483647;
   if (opt.steps < 0 || opt.steps > kMaxRun)

@@ -87,6 +87,11 @@ std::string lammpsDumpFrame(const Simulation& sim) {
   zRange(r, lo, hi);
   const double L = sim.length(), R = sim.params().radius;
   std::ostringstream os;
+  // ITEM: UNITS and ITEM: TIME are the two items LAMMPS's own dump writes before ITEM: TIMESTEP (dump_modify
+  // units/time yes), the only ones its read_dump accepts there (it skips their value lines unparsed; checked
+  // with LAMMPS 29 Sep 2021, tests/interop); OVITO skips ITEM sections it does not use. The units line names
+  // the build that wrote the frame after the unit style (issue 12): the dump has no comment lines.
+  os << "ITEM: UNITS\nsi " << programId() << "\nITEM: TIME\n" << g17(sim.time()) << "\n";
   os << "ITEM: TIMESTEP\n" << sim.stepCount() << "\nITEM: NUMBER OF ATOMS\n" << r.total() << "\n";
   os << "ITEM: BOX BOUNDS pp ff pp\n0 " << g17(L) << "\n"
      << g17(lo) << " " << g17(hi) << "\n"

@@ -17,6 +17,7 @@ struct DiskContact {
   double fn = 0;          ///< normal force on the disk [N] (> 0 pushes it away from the partner)
   double ft = 0;          ///< tangential (shear) force [N], capped at mu |F_N|
   double fx = 0, fz = 0;  ///< total contact force on the disk [N]
+  bool wall = false;      ///< the partner is a flat wall (`other` indexes params().walls; `fixed` is true too)
 };
 
 /// Contacts of mobile disk `index` (0 <= index < mobileCount(); else empty). The forces use the same law and

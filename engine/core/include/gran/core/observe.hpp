@@ -24,6 +24,8 @@ struct EnergySample {
   double time, translational, rotational, potential, elastic, dissipated;  ///< [s], [J]
   int clusters, largestCluster;
   double clusterFraction;
+  double meanVx;  ///< number mean of v_x over the mobile disks [m/s] (negative: down-slope)
+  double px, pz;  ///< total momentum sum m v of the mobile disks [kg m/s], along x and z
 };
 
 /// The energies and the cluster summary of the current state, as one row.

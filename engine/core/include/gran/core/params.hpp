@@ -112,6 +112,20 @@ struct ParticleInit {
   double omega = 0;       ///< spin [rad/s], counter-clockwise positive
   double radius = 0;      ///< radius [m]; 0 means the scenario's R
   bool fixed = false;     ///< fixed disks never move (an obstacle, or a custom bed)
+  // Scenario version 2 (mobile disks only):
+  double mass = 0;             ///< mass [kg]; 0 = the scenario's rule (M at radius R, scaled with area)
+  double inertia = 0;          ///< moment of inertia [kg m^2]; 0 = the scenario's `inertia` rule (physics.md §1.4)
+  bool fixedRotation = false;  ///< the disk never spins: omega stays 0 (an infinite moment of inertia)
+  /// Whether this particle uses a version-2 key (mass, inertia or fixed_rotation).
+  bool hasBody() const { return mass != 0 || inertia != 0 || fixedRotation; }
+};
+
+/// A flat wall (scenario version 2): the line z = `z`, parallel to the periodic chute, solid on one side. A disk
+/// touches it as it would a fixed disk of infinite radius (physics.md §1.3): overlap xi = r - (distance of
+/// the centre from the line), normal (0, normal), lever arm as contact.lever_arm, M_eff by contact.bed_mass.
+struct WallParams {
+  double z = 0;    ///< height of the wall's surface [m] (h is measured from the bed-centre line z = 0)
+  int normal = 1;  ///< +1: the flow is above the wall (a floor); -1: below it (a lid)
 };
 
 /// Everything that defines a run. validate() checks every field.
@@ -139,11 +153,15 @@ struct SimParams {
   ProfileParams profile;
   std::uint64_t seed = 1;               ///< seeds the bed and the initial lattice
   std::vector<ParticleInit> particles;  ///< optional explicit initial particles (replaces the lattice)
+  std::vector<WallParams> walls;        ///< flat walls (scenario version 2), in addition to the bed
 
   /// Throws ValidationError naming the first bad field and its allowed range.
   void validate() const;
   /// The requested chute length L0 [m] with the default rule applied.
   double requestedLength() const;
+  /// The scenario file version that holds these parameters: 2 with walls or a particle's mass, inertia or
+  /// fixed_rotation, else 1 (so files of version-1 scenarios stay byte-identical).
+  int scenarioVersion() const;
 };
 
 const char* toString(Scheme s);

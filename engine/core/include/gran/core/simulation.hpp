@@ -19,6 +19,8 @@ struct Energies {
   double potential = 0;      ///< sum m g z cos(alpha) + m g x_unwrapped sin(alpha), z from the bed line
   double elastic = 0;        ///< sum over contacts 2/5 k_N xi^2.5
   double dissipated = 0;     ///< work done by the dashpots and shear forces since the start (>= 0)
+  double px = 0, pz = 0;     ///< total momentum sum m v of the mobile disks [kg m/s]
+  double meanVx = 0;         ///< number mean of v_x over the mobile disks [m/s]
 };
 
 /// The time-step stability estimate (physics.md §2.4, §2.5).
@@ -66,6 +68,8 @@ struct ClusterSummary {
 /// A copy of the particle state for drawing and output, in the engine's current order.
 struct ParticleData {
   std::vector<double> x, z, vx, vz, omega, phi, radius;  ///< [m], [m/s], [rad/s], [rad], [m]
+  std::vector<double> mass;                              ///< [kg]
+  std::vector<double> inertia;                           ///< moment of inertia [kg m^2]; +inf: fixed_rotation
   std::vector<std::int64_t> id;                          ///< stable identity (order may change)
 };
 
@@ -115,6 +119,9 @@ public:
   double length() const;  ///< fitted chute length L [m]
   int mobileCount() const;
   const std::vector<FixedDisk>& fixedDisks() const;
+  /// Whether every mobile disk has the mass and inertia of the scenario's rules (M at R scaled with area, the
+  /// `inertia` rule): false when a scenario (version 2) gave a disk its own mass, inertia or fixed_rotation.
+  bool bodiesByRule() const;
   std::int64_t bedVersion() const;  ///< bumped whenever the fixed disks change
   Energies energies() const;
   Stability stability() const;

@@ -49,12 +49,17 @@ Metadata provenance(const Simulation& sim, const std::string& scenarioName);
 std::string energyCsv(const std::vector<EnergySample>& rows, const Metadata& meta);
 std::string profileCsv(const HeightProfile& p, const Metadata& meta, double radius);
 
-/// Checkpoint file: magic, format version, payload size, FNV-1a 64 checksum, payload (Simulation::serialize).
+/// Checkpoint file: magic, format version, payload size, FNV-1a 64 checksum, payload. Version 2's payload is the
+/// provenance (u32 length, JSON text: program, git_commit, build_type) and then the state (Simulation::serialize);
+/// version 1's is the state alone, and is still read.
 std::vector<unsigned char> checkpointBytes(const Simulation& sim);
 void saveCheckpoint(const Simulation& sim, const std::string& path);
 /// Throws std::runtime_error ("checkpoint <path>: truncated", "... checksum mismatch", ...). The caller's
 /// simulation is untouched because a new one is returned.
 Simulation loadCheckpoint(const std::string& path);
 Simulation checkpointFromBytes(const std::vector<unsigned char>& bytes, const std::string& what);
+/// The provenance JSON of a checkpoint's bytes (the build that wrote it); "" for a version-1 file. Checks the
+/// container like checkpointFromBytes (throws std::runtime_error naming `what`), but not the state.
+std::string checkpointProvenance(const std::vector<unsigned char>& bytes, const std::string& what);
 
 }  // namespace gran
