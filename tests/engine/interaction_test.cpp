@@ -106,12 +106,18 @@ TEST(Interaction, AnObstacleOnTopOfADiskLiftsItAndTheBedCannotBeRemoved) {
   const FixedDisk b = sim.fixedDisks()[3];
   EXPECT_FALSE(sim.removeFixedDiskAt(b.x, b.z));  // a bed disk is not an obstacle
   EXPECT_EQ(static_cast<int>(sim.fixedDisks().size()), bed);
-  // An obstacle right on disk 0: the disk is lifted clear (no overlap beyond the guard's tolerance), and the
-  // run goes on without a blow-up.
+  // An obstacle right on disk 0 of the lattice (no contacts yet): the disks it overlaps are lifted clear of
+  // everything, so no elastic energy appears (a fixed 0.1 R_S allowance stored 80 J per new contact here),
+  // and the run goes on without a blow-up.
   const DiskState d = sim.disk(0);
+  const Energies before = sim.energies();
   sim.addFixedDisk(d.x, d.z, p.radius);
+  const Energies after = sim.energies();
+  EXPECT_EQ(before.elastic, 0.0);
+  EXPECT_LT(after.elastic, 1e-9);            // exactly touching, up to round-off (9e-33 J)
+  EXPECT_GT(sim.disk(0).z, d.z + p.radius);  // lifted over the obstacle
   ASSERT_TRUE(sim.step(1).ok);
-  EXPECT_LT(sim.maxOverlapRatio(), 0.2);
+  EXPECT_LT(sim.maxOverlapRatio(), 0.01);
   EXPECT_TRUE(sim.step(2000).ok);
   EXPECT_THROW(sim.addFixedDisk(d.x, d.z, 0.0), ValidationError);
   EXPECT_THROW(sim.addFixedDisk(d.x, d.z, 1000 * p.radius), ValidationError);

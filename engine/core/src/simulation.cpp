@@ -492,7 +492,12 @@ void Simulation::addFixedDisk(double x, double z, double radius) {
   m.s.fixX.push_back(std::min(x - L * std::floor(x / L), std::nextafter(L, 0.0)));
   m.s.fixZ.push_back(z);
   m.s.fixR.push_back(radius);
-  m.resolveOverlaps(0.1 * m.p.guard.maxOverlap * m.c.Rs);
+  // Lift the disks it overlaps until they overlap nothing by more than the deepest contact of the state
+  // already has (the last force pass's): contacts that exist stay as they are, new ones are no deeper, so the
+  // change adds no more elastic energy than the pile holds per contact. (A fixed allowance such as the bed
+  // change's 0.1 max_overlap R_S stores 90 J per contact with the bouncy presets' stiff k_N = 2e5: the
+  // pillars lesson's pile started 700 J above its energy.)
+  m.resolveOverlaps(m.maxXi);
   m.fixedDisksChanged();
 }
 

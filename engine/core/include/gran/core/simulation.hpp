@@ -120,9 +120,9 @@ public:
   void clearExternalForces();
   /// Mobile disk `id`'s current state. Throws ValidationError for an unknown id.
   DiskState disk(std::int64_t id) const;
-  /// Adds a fixed disk (an obstacle) at (x, z) of radius r in [0.01 R, 100 R]; x is wrapped into [0, L).
-  /// Mobile disks it overlaps are lifted clear of it (as after a bed change: moved, never exploded); the
-  /// neighbour rows are rebuilt and bedVersion() changes. Throws ValidationError for bad values.
+  /// Adds a fixed disk (an obstacle) at (x, z) of radius r in [0.01 R, 100 R]; x is wrapped into [0, L). Mobile
+  /// disks it overlaps are lifted (no new contact deeper than the state's deepest); the neighbour rows are
+  /// rebuilt and bedVersion() changes. Throws ValidationError for bad values.
   void addFixedDisk(double x, double z, double radius);
   /// Removes the obstacle (a fixed disk that is not part of the bed) whose disk contains (x, z); the
   /// contacts with it end (the shear force has no memory, physics.md §1.3: no spring to drop). Returns false,
