@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Installs the dependencies, builds the optimised app and launches it on the default scenario (the "demo"
-# preset: the paper's 400 disks on the rough bed at 20 degrees). Extra arguments go to chute-gui,
+# Installs the dependencies, builds the optimised app and launches it on the first demo (the
+# "block-free-particles" preset: a block with free grains above it, paused at 1x real time, with a caption). Extra arguments go to chute-gui,
 # e.g. scripts/run.sh --preset paper-smooth-20
 # Without a display (a server, CI) it runs the same scenario headless with chute-cli instead. Both build the
 # Python module too (build/<preset>/python, docs/PYTHON.md).

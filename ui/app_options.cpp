@@ -41,7 +41,11 @@ std::optional<AppOptions> parseAppOptions(const QStringList& args, int* exitCode
   p.addVersionOption();
   QString names;
   for (const auto& i : gran::presets()) names += (names.isEmpty() ? "" : ", ") + QString::fromStdString(i.name);
-  QCommandLineOption preset("preset", "Start from preset NAME (" + names + "). Default: demo.", "NAME");
+  QCommandLineOption preset(
+      "preset",
+      "Start from preset NAME (" + names +
+          "). Default: the first demo (block-free-particles, paused, 1x real time); demo with --n or --seed.",
+      "NAME");
   QCommandLineOption scenario("scenario", "Start from a scenario JSON file.", "FILE");
   QCommandLineOption checkpoint("checkpoint", "Continue from a checkpoint file.", "FILE");
   QCommandLineOption regimeMap("regime-map", "Open Explore > Regime map on a sweep database (chute-cli sweep).",

@@ -16,6 +16,7 @@
 #include <cmath>
 
 #include "chart_ticks.hpp"
+#include "glossary.hpp"
 #include "sim_controller.hpp"
 
 namespace ui {
@@ -24,17 +25,20 @@ ChartsPanel::ChartsPanel(SimController* c, QWidget* parent) : QWidget(parent), m
   auto* grid = new QGridLayout(this);
   grid->setContentsMargins(2, 2, 2, 2);
   grid->setSpacing(2);
+  // Each quantity keeps its colour in both themes (a chart theme would assign its own palette's colours, and
+  // the light and dark palettes differ): Okabe-Ito blue and vermilion, readable on white and on dark grey.
+  const QColor blue(0, 114, 178), vermilion(213, 94, 0), green(0, 158, 115), purple(204, 121, 167);
   m_energy = makeChart("Kinetic energy (paper Figs. 3, 12, 17)", "t [s]", "E [J]",
-                       {"E_tr (translational)", "E_rot (rotational)"});
-  m_density =
-      makeChart("Density (Figs. 5, 9, 14)", "h [m] (from the bed-centre line)", "area fraction [-]", {"density"});
+                       {"E_tr (translational)", "E_rot (rotational)"}, {blue, vermilion});
+  m_density = makeChart("Density (Figs. 5, 9, 14)", "h [m] (from the bed-centre line)", "area fraction [-]",
+                        {"density"}, {blue});
   // The paper's sign convention: the flow goes toward -x, so down-slope velocities are negative.
   // (Axis titles are rich text: "<" must be escaped.)
   m_velocity =
       makeChart("Mean horizontal velocity (Figs. 6, 10, 15)", "h [m]      (v_x &lt; 0: down-slope, as in the paper)",
-                "\xe2\x9f\xa8v_x\xe2\x9f\xa9 [m/s]", {"mean v_x"});
-  m_cluster =
-      makeChart("Cluster density: in clusters / all (Figs. 7, 11, 16)", "h [m]", "c(h) [-]", {"cluster density"});
+                "\xe2\x9f\xa8v_x\xe2\x9f\xa9 [m/s]", {"mean v_x"}, {green});
+  m_cluster = makeChart("Cluster density: in clusters / all (Figs. 7, 11, 16)", "h [m]", "c(h) [-]",
+                        {"cluster density"}, {purple});
   m_plots = {{"energy", nullptr}, {"density", nullptr}, {"velocity", nullptr}, {"clusters", nullptr}};
   Chart* charts[] = {&m_energy, &m_density, &m_velocity, &m_cluster};
   for (int i = 0; i < 4; ++i) {
@@ -42,6 +46,12 @@ ChartsPanel::ChartsPanel(SimController* c, QWidget* parent) : QWidget(parent), m
     v->setRenderHint(QPainter::Antialiasing);
     v->setMinimumSize(220, 140);  // four of them still leave the view and the timeline room at 1280x720
     v->setAccessibleName(charts[i]->chart->title());
+    v->setToolTip(i == 0   ? glossaryTip({"E_tr", "E_rot", "t"},
+                                         "Export \xe2\x96\xb8 Chart for PNG/SVG; View \xe2\x96\xb8 "
+                                           "Scales \xe2\x96\xb8 Energy chart: logarithmic")
+                  : i == 1 ? glossaryTip({"rho", "h", "window"})
+                  : i == 2 ? glossaryTip({"v_x", "h", "window"})
+                           : glossaryTip({"c", "h", "window"}));
     m_plots[i].view = v;
     grid->addWidget(v, i / 2, i % 2);
   }
@@ -57,7 +67,7 @@ ChartsPanel::ChartsPanel(SimController* c, QWidget* parent) : QWidget(parent), m
 }
 
 ChartsPanel::Chart ChartsPanel::makeChart(const QString& title, const QString& xTitle, const QString& yTitle,
-                                          const QStringList& names) {
+                                          const QStringList& names, const std::vector<QColor>& colors) {
   Chart c;
   c.chart = new QChart;
   c.chart->setTitle(title);
@@ -78,6 +88,7 @@ ChartsPanel::Chart ChartsPanel::makeChart(const QString& title, const QString& x
     s->attachAxis(c.y);
     c.series.push_back(s);
   }
+  c.colors = colors;
   c.chart->legend()->setVisible(names.size() > 1);
   c.chart->legend()->setAlignment(Qt::AlignRight);
   styleChart(c);
@@ -97,10 +108,11 @@ void ChartsPanel::styleChart(Chart& c) {
   tf.setPointSizeF(std::max(7.5, f.pointSizeF() * 1.05));
   c.chart->setTitleFont(tf);
   c.chart->legend()->setFont(f);
-  for (auto* s : c.series) {
-    QPen pen = s->pen();
+  for (std::size_t i = 0; i < c.series.size(); ++i) {
+    QPen pen = c.series[i]->pen();
     pen.setWidthF(2.0);
-    s->setPen(pen);
+    if (i < c.colors.size()) pen.setColor(c.colors[i]);
+    c.series[i]->setPen(pen);
   }
 }
 
@@ -307,6 +319,8 @@ void ChartsPanel::setCursor(std::optional<double> time) {
   else
     m_cursor->clear();
 }
+
+QColor ChartsPanel::energyColor(int series) const { return m_energy.series.at(std::size_t(series))->pen().color(); }
 
 int ChartsPanel::energyPoints() const { return int(m_energy.series[0]->count()); }
 int ChartsPanel::profilePoints() const { return int(m_density.series[0]->count()); }

@@ -4,6 +4,7 @@
 // at ~10 Hz with QXYSeries::replace() (one bulk update per series, never append per point).
 #pragma once
 
+#include <QColor>
 #include <QTimer>
 #include <QWidget>
 
@@ -40,6 +41,8 @@ public:
   int profilePoints() const;
   /// Vertical lines on the energy chart where a live change happened (from the controller's timeline).
   int markerCount() const { return int(m_markers.size()); }
+  /// The pen colour of the energy chart's series (0: E_tr, 1: E_rot): the same in both themes (tests).
+  QColor energyColor(int series) const;
   /// A vertical cursor on the energy chart at this time [s] (the timeline's shown moment); nullopt: none.
   void setCursor(std::optional<double> time);
   /// A logarithmic energy axis (E_rot is orders of magnitude below E_tr); samples <= 0 are left out then.
@@ -55,8 +58,10 @@ private:
     QValueAxis* x = nullptr;
     QValueAxis* y = nullptr;
     std::vector<QLineSeries*> series;
+    std::vector<QColor> colors;  ///< per series, the same in every theme
   };
-  Chart makeChart(const QString& title, const QString& xTitle, const QString& yTitle, const QStringList& names);
+  Chart makeChart(const QString& title, const QString& xTitle, const QString& yTitle, const QStringList& names,
+                  const std::vector<QColor>& colors);
   static void fitAxes(Chart& c, bool includeZeroY);
   static void setTicks(QValueAxis* a, double lo, double hi, double step);
   static void styleChart(Chart& c);

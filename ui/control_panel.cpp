@@ -24,6 +24,7 @@
 #include <cmath>
 #include <limits>
 
+#include "glossary.hpp"
 #include "gran/core/restitution.hpp"
 #include "input_policy.hpp"
 #include "sim_controller.hpp"
@@ -103,7 +104,7 @@ void ControlPanel::buildRun(const RunActions& a) {
   m_stepN = new QSpinBox(box);
   m_stepN->setRange(1, 100000000);
   m_stepN->setValue(1000);
-  m_stepN->setToolTip("Steps run by \"N steps\" (Shift+Right)");
+  m_stepN->setToolTip(glossaryTip("steps"));
   form->addRow("N steps:", m_stepN);
   m_speedMode = new QComboBox(box);
   m_speedMode->addItem("As fast as possible");
@@ -114,7 +115,8 @@ void ControlPanel::buildRun(const RunActions& a) {
   m_speedFactor->setValue(1.0);
   m_speedFactor->setSuffix(" \xc3\x97 real time");
   m_speedFactor->setEnabled(false);
-  m_speedFactor->setToolTip("Simulated seconds per wall-clock second (+/- change it); applied on Enter");
+  m_speedFactor->setToolTip(glossaryTip("speed", "+ / \xe2\x88\x92 change it; a typed value applies on Enter"));
+  m_speedMode->setToolTip(glossaryTip("speed", "+ / \xe2\x88\x92 change it"));
   m_speedFactor->setKeyboardTracking(false);  // a typed value applies on Enter or focus-out, not per key
   form->addRow("Speed:", m_speedMode);
   form->addRow("", m_speedFactor);
@@ -178,7 +180,9 @@ void ControlPanel::buildChute() {
   m_angleSpin->setSuffix(" \xc2\xb0");
   m_angleSpin->setKeyboardTracking(false);  // "20" applies 20, never 2 on the way
   m_angleSpin->setAccessibleName("Chute angle value");
-  m_angleSpin->setToolTip("Chute inclination, -90 to 90 degrees: gravity turns, the run continues (Enter applies)");
+  m_angleSpin->setToolTip(
+      glossaryTip("angle", "-90 to 90\xc2\xb0, live: gravity turns, the run continues (Enter applies)"));
+  m_angleSlider->setToolTip(glossaryTip("angle", "Live while it moves; Ctrl+Up / Ctrl+Down: 1\xc2\xb0"));
   auto* angleRow = new QHBoxLayout;
   angleRow->addWidget(m_angleSlider, 1);
   angleRow->addWidget(m_angleSpin);
@@ -200,9 +204,9 @@ void ControlPanel::buildChute() {
   m_smooth = new QRadioButton("Smooth", box);
   m_rough = new QRadioButton("Rough", box);
   m_custom = new QRadioButton("Between", box);
-  m_smooth->setToolTip("Touching bed disks (roughness 0, paper Fig. 2 left)");
-  m_rough->setToolTip("The paper's random rough bed (roughness 1, Fig. 2 right)");
-  m_custom->setToolTip("Any roughness in between (slider)");
+  m_smooth->setToolTip(glossaryTip("roughness", "Smooth: touching bed disks, r = 0 (paper Fig. 2 left)"));
+  m_rough->setToolTip(glossaryTip("roughness", "Rough: the paper's random rough bed, r = 1 (Fig. 2 right)"));
+  m_custom->setToolTip(glossaryTip("roughness", "Any roughness in between (slider)"));
   auto* radios = new QHBoxLayout;
   radios->addWidget(m_smooth);
   radios->addWidget(m_rough);
@@ -216,7 +220,8 @@ void ControlPanel::buildChute() {
   m_roughSpin->setDecimals(2);
   m_roughSpin->setSingleStep(0.05);
   m_roughSpin->setToolTip(
-      "Bed roughness r in [0, 1]; a change rebuilds the bed, overlapping grains are lifted (Enter applies)");
+      glossaryTip("roughness", "Live: a change rebuilds the bed, overlapping grains are lifted (Enter applies)"));
+  m_roughSlider->setToolTip(glossaryTip("roughness", "Live: the bed is rebuilt once the slider rests"));
   m_roughSpin->setKeyboardTracking(false);  // "0.3" applies 0.3, never 0 on the way
   m_roughSpin->setAccessibleName("Bed roughness value");
   auto* roughRow = new QHBoxLayout;
@@ -275,10 +280,10 @@ void ControlPanel::setRoughness(double r) {
   m_roughDebounce->start();
 }
 
-QLineEdit* ControlPanel::addField(QFormLayout* form, const QString& label, const QString& unit, const QString& tip,
-                                  bool live) {
+QLineEdit* ControlPanel::addField(QFormLayout* form, const QString& label, const QString& unit, const char* key,
+                                  const QString& action, bool live) {
   auto* e = new QLineEdit(m_paramBox);
-  e->setToolTip(tip + (live ? "; Enter applies the form live" : ""));
+  e->setToolTip(glossaryTip(key, action + (live ? "; Enter applies the form live" : "")));
   e->setAccessibleName(label);
   InputPolicy::markNumeric(e);
   if (live)
@@ -299,36 +304,35 @@ void ControlPanel::buildParams() {
   auto* form = new QFormLayout;
   m_n = new QSpinBox(m_paramBox);
   m_n->setRange(0, 5000000);  // the engine's range is [1, 5,000,000]: 0 is shown as an error, not replaced
-  m_n->setToolTip("Number of mobile disks (needs Apply & reset)");
+  m_n->setToolTip(glossaryTip("N", "Needs Apply & reset"));
   m_n->setAccessibleName("N");
   form->addRow("N:", m_n);
   connect(m_n, &QSpinBox::valueChanged, this, &ControlPanel::validateForm);
-  m_radius = addField(form, "R", "m", "Particle radius (needs Apply & reset)", false);
-  m_kN = addField(form, "k_N", "N/m^1.5", "Hertz stiffness, F = k_N xi^1.5 (live)", true);
-  m_gammaN = addField(form, "gamma_N", "1/s", "Normal damping rate (live)", true);
-  m_restitution = addField(form, "e", "at sqrt(gR)",
-                           "Coefficient of restitution of a head-on impact of two disks at sqrt(g R), from gamma_N "
-                           "and k_N by the damped Hertz collision; editing it sets gamma_N (live)",
-                           true);
+  m_radius = addField(form, "R", "m", "R", "Needs Apply & reset", false);
+  m_kN = addField(form, "k_N", "N/m^1.5", "k_N", "Live (Apply live) or Apply & reset", true);
+  m_gammaN = addField(form, "gamma_N", "1/s", "gamma_N", "Live (Apply live) or Apply & reset; e follows", true);
+  m_restitution =
+      addField(form, "e", "at sqrt(gR)", "e", "Editing it sets gamma_N; live (Apply live) or Apply & reset", true);
   connect(m_gammaN, &QLineEdit::textEdited, this, [this] { syncRestitution(true); });
   connect(m_kN, &QLineEdit::textEdited, this, [this] { syncRestitution(true); });
   connect(m_radius, &QLineEdit::textEdited, this, [this] { syncRestitution(true); });
   connect(m_restitution, &QLineEdit::textEdited, this, [this] { syncRestitution(false); });
-  m_gammaS = addField(form, "gamma_S", "1/s", "Shear damping rate (live)", true);
-  m_mu = addField(form, "mu", "", "Coulomb friction coefficient (live)", true);
-  m_dt = addField(form, "dt", "s", "Time step (live); the engine's stability estimate is shown below", true);
+  m_gammaS = addField(form, "gamma_S", "1/s", "gamma_S", "Live (Apply live) or Apply & reset", true);
+  m_mu = addField(form, "mu", "", "mu", "Live (Apply live) or Apply & reset", true);
+  m_dt = addField(form, "dt", "s", "dt", "Live (Apply live) or Apply & reset; dt/dt_max is shown below", true);
   m_dtRatio = new QLabel(m_paramBox);
-  m_dtRatio->setToolTip("dt / dt_max from the engine's stability estimate: above 1 the run is expected to blow up");
+  m_dtRatio->setToolTip(glossaryTip("dt_max"));
   form->addRow("dt/dt_max:", m_dtRatio);
   connect(m_dt, &QLineEdit::textEdited, this, &ControlPanel::showDtRatio);
   m_allowUnstable = new QCheckBox("Allow dt above the stability estimate", m_paramBox);
+  m_allowUnstable->setToolTip(
+      glossaryTip("dt_max", "Checked: a dt above dt_max is accepted (expect a blow-up: the guard rolls back)"));
   form->addRow("", m_allowUnstable);
   connect(m_allowUnstable, &QCheckBox::toggled, this, &ControlPanel::validateForm);
-  m_lambda = addField(form, "Cluster \xce\xbb", "R", "Neighbourhood distance of the cluster rule (live)", true);
-  m_persistence = addField(form, "Persistence", "s", "Time a pair must stay within \xce\xbb R to bond (live)", true);
-  m_window =
-      addField(form, "Profile window", "s", "Height profiles are averaged over this much simulated time (live)", true);
-  m_seed = addField(form, "Seed", "", "Seeds the bed and the initial lattice (needs Apply & reset)", false);
+  m_lambda = addField(form, "Cluster \xce\xbb", "R", "lambda", "Live (Apply live) or Apply & reset", true);
+  m_persistence = addField(form, "Persistence", "s", "persistence", "Live (Apply live) or Apply & reset", true);
+  m_window = addField(form, "Profile window", "s", "window", "Live (Apply live) or Apply & reset", true);
+  m_seed = addField(form, "Seed", "", "seed", "Needs Apply & reset", false);
   v->addLayout(form);
   m_validation = new QLabel(m_paramBox);
   m_validation->setWordWrap(true);
@@ -342,6 +346,11 @@ void ControlPanel::buildParams() {
   row->addWidget(m_applyLive);
   row->addWidget(m_applyReset);
   v->addLayout(row);
+  m_revert = new QPushButton("Revert to preset", m_paramBox);
+  m_revert->setEnabled(false);
+  m_revert->setToolTip("Put the values of the last loaded preset or scenario back into the form");
+  v->addWidget(m_revert);
+  connect(m_revert, &QPushButton::clicked, this, &ControlPanel::revertToLoaded);
   connect(m_applyLive, &QPushButton::clicked, this, &ControlPanel::applyLive);
   connect(m_applyReset, &QPushButton::clicked, this, [this] {
     QString err;
@@ -362,6 +371,14 @@ void ControlPanel::setFromParams(const gran::SimParams& p) {
   m_roughSlider->setValue(int(std::lround(r * 100)));
   m_roughSpin->setValue(r);
   (r == 0.0 ? m_smooth : r == 1.0 ? m_rough : m_custom)->setChecked(true);
+  fillForm(p);
+  m_syncing = false;
+  showAngleNote(deg);
+  validateForm();
+  showDtRatio();
+}
+
+void ControlPanel::fillForm(const gran::SimParams& p) {
   m_n->setValue(p.particles.empty() ? p.n : int(p.particles.size()));
   m_radius->setText(g(p.radius));
   m_kN->setText(g(p.contact.kN));
@@ -375,10 +392,25 @@ void ControlPanel::setFromParams(const gran::SimParams& p) {
   m_persistence->setText(g(p.cluster.persistence));
   m_window->setText(g(p.profile.window));
   m_seed->setText(QString::number(p.seed));
+}
+
+void ControlPanel::setLoaded(const gran::SimParams& p, const QString& name) {
+  m_loaded = p;
+  m_loadedName = name;
+  m_revert->setEnabled(true);
+  m_revert->setToolTip("Put the values of " + name +
+                       " back into the form (N, R, contact law, dt, cluster rule, profile window, seed); Apply live "
+                       "or Apply & reset then uses them. The angle and the bed stay as they are.");
+}
+
+void ControlPanel::revertToLoaded() {
+  if (!m_loaded) return;
+  m_syncing = true;
+  fillForm(*m_loaded);
   m_syncing = false;
-  showAngleNote(deg);
   validateForm();
   showDtRatio();
+  emit message("Form reverted to the values of " + m_loadedName + ": Apply live or Apply & reset uses them");
 }
 
 void ControlPanel::showApplied(const gran::SimParams& p, const QString& what) {

@@ -47,6 +47,12 @@ public:
 
   /// Shows a simulation's parameters in every field (after a preset, scenario, checkpoint or reset).
   void setFromParams(const gran::SimParams& p);
+  /// The parameters of the preset, scenario, lesson or checkpoint just loaded (`name`): what "Revert to
+  /// preset" puts back into the form. Apply & reset, Reset and live changes do not change it.
+  void setLoaded(const gran::SimParams& p, const QString& name);
+  /// "Revert to preset": the form's fields get the loaded parameters back (not applied: Apply live or Apply &
+  /// reset then uses them). The live angle and bed are left as they are.
+  void revertToLoaded();
   /// A live change the controller applied: the running parameters after it (SimController::liveApplied).
   void showApplied(const gran::SimParams& p, const QString& what);
   /// The engine's stability estimate of the frame shown: dt/dt_max for the running dt and, while the dt
@@ -86,8 +92,12 @@ private:
   void showAngleNote(double deg);
   void showDtRatio();
   void sendSpeed();
+  /// The parameter form's fields (not the live angle and bed) from p.
+  void fillForm(const gran::SimParams& p);
   /// live: Enter applies the form live (the field is one "Apply live" changes).
-  QLineEdit* addField(QFormLayout* form, const QString& label, const QString& unit, const QString& tip, bool live);
+  /// key: the field's glossary entry (glossary.hpp), its tooltip; action: how a change is applied.
+  QLineEdit* addField(QFormLayout* form, const QString& label, const QString& unit, const char* key,
+                      const QString& action, bool live);
 
   SimController* m_controller;
   gran::SimParams m_base;  // parameters of the running simulation; fields the form does not show come from it
@@ -116,7 +126,9 @@ private:
   double m_dtMax = 0;  // engine's stability limit for the running contact law and scheme [s]
   double m_runningRatio = 0;
   QLabel* m_validation;
-  QPushButton *m_applyLive, *m_applyReset;
+  QPushButton *m_applyLive, *m_applyReset, *m_revert;
+  std::optional<gran::SimParams> m_loaded;  ///< the last loaded preset's or scenario's parameters
+  QString m_loadedName;
 };
 
 }  // namespace ui

@@ -16,21 +16,30 @@ namespace ui {
 
 const std::vector<Lesson>& lessons() {
   static const std::vector<Lesson> list = {
-      {"First look: a chute of 400 disks",
-       "400 disks above a bed of fixed (grey) disks; gravity is tilted by 20\xc2\xb0, so they flow to the left. "
-       "Press Space to start at real speed: they fall, land and flow. Colour = speed. Try Ctrl+\xe2\x86\x91 / "
-       "Ctrl+\xe2\x86\x93 to tilt.",
-       "<p>This is Pöschel's set-up (1993): 400 equal disks of radius R = 20 m in a chute that repeats to the left "
-       "and right (periodic), above a bed of fixed disks. Everything is in SI units.</p>"
-       "<p><b>Point at:</b> the colours (dark = slow, yellow = fast, scale at the top right), the velocity sticks "
-       "inside each disk, and the energy chart: the kinetic energy peaks at the landing, then the flow "
-       "settles.</p><p><b>Try:</b> Ctrl+\xe2\x86\x91 / Ctrl+\xe2\x86\x93 change the tilt by 1\xc2\xb0 while it runs "
-       "(a marker appears on the energy chart and on the timeline); T draws the chute tilted; drag the timeline "
-       "under the view to go back.</p>",
-       "demo", nullptr, ColorMode::Speed, 1.0, true},
-      {"Tilt: a gentle slope and a steep one",
+      {"First look: a block with free grains above it",
+       "400 bouncy disks (restitution e \xe2\x89\x88 0.9) on a rough bed tilted by 20\xc2\xb0. Press Space (1\xc3\x97 "
+       "real time): they land, and within about 15 s almost all of them lock into one block (one colour, drawn "
+       "bold) that slides down at one speed, while about 25 free grains (grey) hop on top of it, faster. Watch "
+       "the velocity chart: one value through the block, a jump at its top.",
+       "<p>This is the picture of Pöschel's paper at low energy (its Figs. 4-7): a <i>block</i>, a large group of "
+       "disks that move together as one solid, sliding over the rough bed, with a few <i>free particles</i> above "
+       "it that move faster. With the paper's printed constants this program never shows it (docs/REGIMES.md); "
+       "with contacts that bounce it does: study (b) of docs/REGIMES.md found it for 400 disks, 16 rows deep, at "
+       "20\xc2\xb0 (reduced units: R = M = g = 1).</p>"
+       "<p><b>Point at:</b> the colours (one colour = one cluster; grey = in no cluster; a cluster needs its disks "
+       "to stay together for the persistence time, 7.1 s here, so the first ones appear after about 8 s), the velocity "
+       "sticks (longer on the free grains), the <i>Cluster density</i> chart (1 through the block, 0 above it) and "
+       "the <i>Mean horizontal velocity</i> chart: \xe2\x9f\xa8v_x\xe2\x9f\xa9 is the same at every height of the "
+       "block and about 1.4 times larger among the free grains (in this program's run, seed 1: -3.55 and -4.7 to "
+       "-5.1 m/s at t = 55 s).</p><p><b>Try:</b> click a free grain and a block disk (the Inspector shows their "
+       "speeds and contacts); drag the timeline back to watch the block form; File \xe2\x96\xb8 New from preset "
+       "\xe2\x96\xb8 block-break-up: the same pile at 24\xc2\xb0, whose block breaks up at about 68 s.</p>",
+       "block-free-particles", nullptr, ColorMode::Cluster, 1.0, true},
+      {"The paper's chute: a gentle slope and a steep one",
        "The pile at 8\xc2\xb0. Press Space and watch the energy chart after the landing: it keeps falling, the "
        "pile slows down. Then try the same at 25\xc2\xb0 (Angle slider, or Ctrl+\xe2\x86\x91).",
+       "<p>This is Pöschel's own set-up (1993) with his printed constants: 400 equal disks of radius R = 20 m in "
+       "a chute that repeats to the left and right (periodic), above a bed of fixed disks, in SI units.</p>"
        "<p><b>Point at:</b> the energy chart (View \xe2\x96\xb8 Scales \xe2\x96\xb8 Energy chart: logarithmic "
        "shows both curves). On the rough bed the landing's energy is lost in contacts at every angle; what "
        "differs is how fast. In this program's runs of this set-up (seed 1), E_tr at t = 12 s was about "
@@ -79,7 +88,7 @@ const std::vector<Lesson>& lessons() {
        ColorMode::Speed, 1.0, true},
       {"What restitution changes",
        "Elastic contacts (restitution e \xe2\x89\x88 0.9): disks bounce off each other and off the bed. Compare "
-       "with the first lesson, where a disk that lands stays.",
+       "with the tilt lesson (the paper's constants), where a disk that lands stays.",
        "<p>The restitution e is the ratio of the speeds after and before a collision. Here (reduced units, "
        "\xce\xb3_N = 10, physics.md §2.5) e \xe2\x89\x88 0.9. With the paper's numbers (\xce\xb3_N = 1000 1/s) "
        "every contact is overdamped about 30 times: e < 2\xc2\xb7"
@@ -88,6 +97,27 @@ const std::vector<Lesson>& lessons() {
        "dilute, fast layer above the pile, and the energy chart (much more kinetic energy stays in the "
        "flow).</p>",
        "bouncy", nullptr, ColorMode::Speed, 1.0, true},
+      {"Pillars: obstacles in a flow",
+       "Three fixed pillars (brown, radius R) stand in a steady flow of 200 bouncy disks at 12\xc2\xb0. Press "
+       "Space: the grains pile up behind the pillars and the flow slows to a crawl (watch the energy chart). "
+       "Try: Shift+click a pillar to remove it, Shift+click elsewhere to place one, drag a disk with the mouse.",
+       "<p>The <i>steady-rough</i> preset (docs/REGIMES.md) flows steadily at about 1 m/s: without obstacles its "
+       "E_tr levels off near 120 J. Here three fixed disks of the grains' size stand in it, 5 R above the bed "
+       "line and a third of the chute apart (the grains they overlapped at the start were lifted over them). In "
+       "this program's run of this lesson (seed 1): E_tr about 26 J at 10 s and between 8 and 19 J from 15 s to "
+       "60 s, against 116-121 J without the pillars: they hold the pile back, and it creeps past them in "
+       "bursts.</p>"
+       "<p><b>Point at:</b> the grains that lean on a pillar (short velocity sticks), the cluster colours "
+       "(large clusters jammed behind the pillars), and the energy chart.</p>"
+       "<p><b>Try:</b> Shift+click on a pillar removes it (the timeline marks every change); Shift+click in "
+       "empty space places a new one; drag a disk with the mouse: a spring pulls it to the pointer. Compare "
+       "with File \xe2\x96\xb8 New from preset \xe2\x96\xb8 steady-rough, the same flow without pillars.</p>",
+       "steady-rough",
+       nullptr,
+       ColorMode::Cluster,
+       2.0,
+       true,
+       {{12.5, 5.0, 1.0}, {25.0, 5.0, 1.0}, {37.5, 5.0, 1.0}}},
   };
   return list;
 }

@@ -21,6 +21,11 @@ class QTextBrowser;
 
 namespace ui {
 
+/// A fixed disk a lesson places after its run is built (Simulation::addFixedDisk), in units of the run's R.
+struct Obstacle {
+  double x, z, r;
+};
+
 struct Lesson {
   QString title;
   QString caption;                               ///< one or two sentences shown above the view while the lesson runs
@@ -28,8 +33,9 @@ struct Lesson {
   QString preset;                                ///< the preset it starts from (also the run's name)
   std::function<void(gran::SimParams&)> adjust;  ///< changes to the preset (may be empty)
   ColorMode color = ColorMode::Speed;
-  double realTime = 1.0;  ///< speed: multiple of real time (<= 0: as fast as possible)
-  bool paused = true;     ///< start paused (the caption says to press Space)
+  double realTime = 1.0;                 ///< speed: multiple of real time (<= 0: as fast as possible)
+  bool paused = true;                    ///< start paused (the caption says to press Space)
+  std::vector<Obstacle> obstacles = {};  ///< placed once the run is built (the pillars lesson)
 };
 
 /// The lessons, in teaching order (the first is the first demo).

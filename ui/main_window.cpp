@@ -204,7 +204,7 @@ void MainWindow::applyOptions() {
   if (o.size.isValid()) resize(o.size);
   // No saved layout: the Plots get about 40% of the height (their own size hint takes more than half of a
   // 720 px window and leaves the view a strip).
-  if (m_scripted || !QSettings().contains("windowState"))
+  if (!m_layoutRestored)
     resizeDocks({m_plotDock}, {std::max(m_plotDock->minimumSizeHint().height(), height() * 2 / 5)}, Qt::Vertical);
   if (!o.regimeMap.isEmpty()) openRegimeMap(o.regimeMap);  // main_window_explore.cpp
   if (o.reproduce > 0) {
@@ -262,6 +262,7 @@ void MainWindow::loadPreset(const QString& name) {
       if (info.name == name.toStdString() && info.description.rfind("What to show a class:", 0) == 0)
         m_caption->showCaption(QString::fromStdString(info.title), QString::fromStdString(info.description));
     m_controller->start(p, name.toStdString(), m_startRunning);
+    m_controls->setLoaded(p, "the preset " + name);
     m_startRunning = true;  // only the first run honours --paused / scripted mode
     if (!m_scripted) QSettings().setValue("lastScenario", "preset:" + name);
     statusBar()->showMessage("Preset: " + name, 4000);
@@ -279,6 +280,7 @@ QString MainWindow::openScenario(const QString& path) {
     setScenarioName(QFileInfo(path).fileName());
     m_caption->hide();
     m_controller->start(p, path.toStdString(), m_startRunning);
+    m_controls->setLoaded(p, QFileInfo(path).fileName());
     m_startRunning = true;
   } catch (const std::exception& e) {
     return QString::fromStdString(e.what());
@@ -295,6 +297,7 @@ QString MainWindow::openCheckpoint(const QString& path) {
     gran::Simulation sim = gran::loadCheckpoint(path.toStdString());
     setScenarioName(QFileInfo(path).fileName());
     m_caption->hide();
+    m_controls->setLoaded(sim.params(), QFileInfo(path).fileName());
     m_controller->replaceSimulation(std::move(sim), path.toStdString());
   } catch (const std::exception& e) {
     return QString::fromStdString(e.what());
@@ -374,6 +377,12 @@ void MainWindow::togglePresentation(bool on) {
   m_viewport->setSceneOptions(o);
 }
 
+namespace {
+// The dock layout's version: a layout saved by an older version (the Lessons dock in the right column) is
+// not restored, so its docks take their new places (QMainWindow::restoreState refuses another version).
+constexpr int kLayoutVersion = 1;
+}  // namespace
+
 void MainWindow::restoreSettings() {
   // Scripted runs (tests, docs screenshots) are reproducible: they ignore the remembered look.
   QSettings s;
@@ -381,7 +390,7 @@ void MainWindow::restoreSettings() {
     const QRect avail = screen() ? screen()->availableGeometry() : QRect(0, 0, 1400, 900);
     resize(std::min(1400, avail.width() - 40), std::min(900, avail.height() - 40));
   }
-  if (!m_scripted) restoreState(s.value("windowState").toByteArray());
+  m_layoutRestored = !m_scripted && restoreState(s.value("windowState").toByteArray(), kLayoutVersion);
   const int c = m_scripted ? 0 : s.value("view/color", 0).toInt(), m = m_scripted ? 0 : s.value("view/map", 0).toInt();
   if (c >= 0 && c < 4) m_actions->group("colour")->actions().at(c)->setChecked(true);
   if (m >= 0 && m < 2) m_actions->group("colourmap")->actions().at(m)->setChecked(true);
@@ -397,7 +406,7 @@ void MainWindow::closeEvent(QCloseEvent* e) {
   if (!m_scripted) {
     QSettings s;
     s.setValue("geometry", saveGeometry());
-    s.setValue("windowState", saveState());
+    s.setValue("windowState", saveState(kLayoutVersion));
   }
   QMainWindow::closeEvent(e);
 }

@@ -136,6 +136,7 @@ private:
   double m_fontBeforePresentation = 0;
   bool m_scripted = false;
   bool m_startRunning = true;
+  bool m_layoutRestored = false;  // a saved dock layout of this version was restored
 };
 
 }  // namespace ui

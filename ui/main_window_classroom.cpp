@@ -7,6 +7,7 @@
 #include <QDockWidget>
 #include <QInputDialog>
 #include <QMenu>
+#include <QPainter>
 #include <QStatusBar>
 
 #include <algorithm>
@@ -37,6 +38,33 @@ void MainWindow::buildClassroom() {
   m_inspectorDock->hide();
   m_viewport->setAnnotation([this](QPainter& p, const ViewTransform& t, QSizeF size, const gran::Frame& f) {
     if (m_inspectorDock->isVisible()) m_inspector->paint(p, t, size, f);
+    // The mouse drag's spring: a line from the dragged disk to the pointer (the Box2D testbed's mouse joint).
+    const DragLine d = m_controller->dragLine();
+    if (!d.active) return;
+    const QPointF a = t.toScreen(d.diskX, d.diskZ, size), b = t.toScreen(d.targetX, d.targetZ, size);
+    p.setRenderHint(QPainter::Antialiasing);
+    const QColor c = m_viewport->viewStyle().dark ? QColor(255, 160, 80) : QColor(213, 94, 0);
+    p.setPen(QPen(c, 2.0));
+    p.drawLine(a, b);
+    p.setBrush(c);
+    p.drawEllipse(b, 3.5, 3.5);
+  });
+
+  // --- Mouse: drag a disk on a spring; Shift+click places or removes an obstacle (a fixed disk of radius R) ---
+  connect(m_viewport, &ViewportWidget::diskDragStarted, this, [this](QPointF w) {
+    m_controller->dragStart(w.x(), w.y());
+    statusBar()->showMessage(m_controller->isRunning()
+                                 ? "Pulling the disk on a spring: release the button to let it go"
+                                 : "Pulling the disk on a spring: it moves once the run plays (Space)",
+                             4000);
+  });
+  connect(m_viewport, &ViewportWidget::diskDragMoved, this,
+          [this](QPointF w) { m_controller->dragMove(w.x(), w.y()); });
+  connect(m_viewport, &ViewportWidget::diskDragEnded, this, [this] { m_controller->dragEnd(); });
+  connect(m_viewport, &ViewportWidget::obstacleClicked, this, [this](QPointF w) {
+    const auto side = m_controller->side();
+    if (!side) return;
+    m_controller->toggleObstacle(w.x(), w.y(), side->params.radius);
   });
   connect(m_viewport, &ViewportWidget::worldClicked, this, [this](QPointF w) {
     auto f = m_viewport->shownFrame();
@@ -59,7 +87,9 @@ void MainWindow::buildClassroom() {
   m_lessonsDock = new QDockWidget("Lessons", this);
   m_lessonsDock->setObjectName("LessonsDock");
   m_lessonsDock->setWidget(m_lessonsPanel);
-  addDockWidget(Qt::RightDockWidgetArea, m_lessonsDock);
+  // A tab beside the Controls, as the Inspector: in the right column it narrowed the view at 1280x720.
+  addDockWidget(Qt::LeftDockWidgetArea, m_lessonsDock);
+  tabifyDockWidget(m_controlDock, m_lessonsDock);
   m_lessonsDock->hide();
   connect(m_lessonsPanel, &LessonsPanel::setUpRequested, this, &MainWindow::startLesson);
   QAction* lessons = m_actions->add({"&Help", "&Lessons", QKeySequence(Qt::CTRL | Qt::Key_L),
@@ -171,6 +201,12 @@ void MainWindow::startLesson(int index) {
     const gran::SimParams p = lessonParams(l);
     setScenarioName(l.preset);
     m_controller->start(p, l.preset.toStdString(), !l.paused);
+    m_controls->setLoaded(p, "the lesson's preset " + l.preset);
+    if (!l.obstacles.empty())  // after the new run is built (commands apply in order)
+      m_controller->call<int>([obstacles = l.obstacles, R = p.radius](gran::Simulation& s) {
+        for (const Obstacle& o : obstacles) s.addFixedDisk(o.x * R, o.z * R, o.r * R);
+        return 0;
+      });
   } catch (const std::exception& e) {
     reportOpen("Lesson", QString::fromStdString(e.what()));
     return;

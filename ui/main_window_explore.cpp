@@ -6,6 +6,7 @@
 #include <QStatusBar>
 
 #include "action_table.hpp"
+#include "control_panel.hpp"
 #include "gran/core/scenario.hpp"
 #include "lessons.hpp"
 #include "main_window.hpp"
@@ -63,6 +64,7 @@ QString MainWindow::openScenarioText(const QString& json, const QString& name) {
     setScenarioName(name);
     m_caption->hide();  // a preset's or lesson's caption belongs to that run
     m_controller->start(p, name.toStdString(), false);
+    m_controls->setLoaded(p, name);
   } catch (const std::exception& e) {
     return QString::fromStdString(e.what());
   }

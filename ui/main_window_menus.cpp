@@ -18,6 +18,7 @@
 #include "action_table.hpp"
 #include "charts_panel.hpp"
 #include "control_panel.hpp"
+#include "glossary.hpp"
 #include "gran/io/presets.hpp"
 #include "main_window.hpp"
 #include "recent_files.hpp"
@@ -246,12 +247,21 @@ void MainWindow::buildHelpMenu() {
   m_actions->add({
       {help, "&User guide", QKeySequence::HelpContents,
        [this] { showTextDialog(this, "Chute user guide", userGuideMarkdown(), TextFormat::Markdown, QSize(760, 640)); }},
+      {help, "&Glossary", {}, [this] {
+         showTextDialog(this, "Glossary: the symbols of the form, the charts and the inspector",
+                        "<p>Every field and chart shows its entry as a tooltip. The model: docs/MODEL.md.</p>" +
+                            glossaryHtml(),
+                        TextFormat::Html, QSize(760, 640));
+       }, "Every symbol of the form, the charts and the inspector: meaning and unit"},
       {help, "&Keyboard shortcuts", {}, [this] {
          QString t = "<table>";
          for (QAction* a : m_actions->withShortcuts())
            t += "<tr><td><b>" + a->shortcut().toString(QKeySequence::NativeText) + "</b>&nbsp;&nbsp;</td><td>" +
                 a->text().remove('&') + "</td></tr>";
-         t += "<tr><td><b>Drag / wheel / double-click</b>&nbsp;&nbsp;</td><td>pan / zoom / fit the view</td></tr></table>";
+         t += "<tr><td><b>Drag / wheel / double-click</b>&nbsp;&nbsp;</td><td>pan / zoom / fit the view</td></tr>"
+              "<tr><td><b>Drag a disk</b>&nbsp;&nbsp;</td><td>pull it on a spring to the pointer</td></tr>"
+              "<tr><td><b>Click a disk</b>&nbsp;&nbsp;</td><td>inspect it</td></tr>"
+              "<tr><td><b>Shift+click</b>&nbsp;&nbsp;</td><td>place an obstacle (on an obstacle: remove it)</td></tr></table>";
          QMessageBox::information(this, "Keyboard shortcuts", t);
        }},
       {help, "-"},

@@ -76,19 +76,26 @@ double niceLength(double target) {
 
 QString num(double v) { return QString::number(v, 'g', 3); }
 
-/// A translucent plate behind overlay text, so it stays readable over disks (presentation mode, dense piles).
-void plate(QPainter& p, const QRectF& r, const SceneOptions& o) {
+void plate(QPainter& p, const QRectF& r, const SceneOptions& o) { paintPlate(p, r, o); }
+
+}  // namespace
+
+void paintPlate(QPainter& p, const QRectF& r, const SceneOptions& o) {
+  // Nearly opaque, with a thin outline in the text colour: on the light theme a plate of the (near-white)
+  // background colour alone could not be told from the background, and the disks showing through it at
+  // 0.78 made the text busy (issue 13, presentation mode).
   QColor bg = o.background;
-  bg.setAlphaF(0.78f);
+  bg.setAlphaF(0.9f);
+  QColor edge = o.foreground;
+  edge.setAlphaF(0.35f);
   p.save();
-  p.setPen(Qt::NoPen);
+  p.setRenderHint(QPainter::Antialiasing);
+  p.setPen(QPen(edge, std::max(1.0, 1.0 * o.uiScale)));
   p.setBrush(bg);
   const double pad = 4 * o.uiScale;
   p.drawRoundedRect(r.adjusted(-pad, -pad, pad, pad), 3 * o.uiScale, 3 * o.uiScale);
   p.restore();
 }
-
-}  // namespace
 
 QString lengthLabel(double metres) {
   // Whole numbers as written ("1000 m", never "1e+03 m"); fractions with three significant digits.

@@ -25,6 +25,10 @@ struct SceneOptions {
   double uiScale = 1.0;                          ///< text and line size factor (presentation mode, large exports)
 };
 
+/// The plate behind an overlay text (r: the text's rectangle; the plate is a little larger): the background
+/// colour at 0.9 opacity with a thin outline, readable over disks in either theme.
+void paintPlate(QPainter& p, const QRectF& r, const SceneOptions& o);
+
 /// Opacity of the ghost copies of the neighbouring periods.
 constexpr double kGhostAlpha = 0.28;
 

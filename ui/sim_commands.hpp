@@ -86,10 +86,26 @@ struct Restore {
   std::int64_t step;
   bool run;
 };
+/// The mouse drag (the Box2D testbed's mouse joint, drag_spring.hpp): DragStart picks the mobile disk whose
+/// body contains (x, z) [m] on the sim thread (by its stable id; none: nothing happens), DragMove moves the
+/// pointer, DragEnd releases the disk. The spring acts while the run steps.
+struct DragStart {
+  double x, z;
+};
+struct DragMove {
+  double x, z;
+};
+struct DragEnd {};
+/// Shift+click: removes the obstacle (a fixed disk that is not the bed) containing (x, z), or else places
+/// one of radius r [m] there (Simulation::addFixedDisk: mobile disks it overlaps are lifted clear).
+struct ToggleObstacle {
+  double x, z, r;
+};
 }  // namespace cmd
 
 using Command = std::variant<cmd::SetAngle, cmd::SetRoughness, cmd::Pause, cmd::Resume, cmd::StepN, cmd::Reset,
                              cmd::Replace, cmd::SetSpeed, cmd::SetDt, cmd::SetLive, cmd::SetProfileWindow,
-                             cmd::SetScheme, cmd::SetStepProfiling, cmd::Call, cmd::SetObserver, cmd::Restore>;
+                             cmd::SetScheme, cmd::SetStepProfiling, cmd::Call, cmd::SetObserver, cmd::Restore,
+                             cmd::DragStart, cmd::DragMove, cmd::DragEnd, cmd::ToggleObstacle>;
 
 }  // namespace ui

@@ -60,6 +60,13 @@ struct Capture {
   double energyInterval = 0;               ///< sampling interval [s] before any thinning
 };
 
+/// The mouse drag as the sim thread last saw it: the spring from the dragged disk to the pointer [m].
+struct DragLine {
+  bool active = false;
+  double diskX = 0, diskZ = 0, targetX = 0, targetZ = 0;
+  std::int64_t id = -1;  ///< the dragged disk's stable id
+};
+
 class SimController : public QObject {
   Q_OBJECT
 public:
@@ -87,6 +94,16 @@ public:
   void replaceSimulation(gran::Simulation sim, const std::string& name);
   /// See cmd::Restore (failure: commandFailed, nothing changed).
   void continueFrom(std::int64_t step, bool run = true) { post(cmd::Restore{step, run}); }
+  /// The mouse drag (cmd::DragStart ...) and Shift+click obstacles (cmd::ToggleObstacle), world coordinates [m].
+  void dragStart(double x, double z) { post(cmd::DragStart{x, z}); }
+  void dragMove(double x, double z) { post(cmd::DragMove{x, z}); }
+  void dragEnd() { post(cmd::DragEnd{}); }
+  void toggleObstacle(double x, double z, double r) { post(cmd::ToggleObstacle{x, z, r}); }
+  /// The drag's spring as last applied on the sim thread (for drawing it).
+  DragLine dragLine() const {
+    std::lock_guard lock(m_dragMutex);
+    return m_dragLine;
+  }
   /// Runs fn(sim) on the sim thread between batches. The future is broken if there is no simulation.
   template <class R>
   std::future<R> call(std::function<R(gran::Simulation&)> fn) {
@@ -143,6 +160,9 @@ private:
   bool m_stop = false;
   std::atomic<bool> m_running{false};
   std::atomic<std::int64_t> m_stepsDone{0}, m_stepNs{0}, m_stepCpuNs{0}, m_framesPublished{0}, m_frameBuildNs{0};
+
+  mutable std::mutex m_dragMutex;
+  DragLine m_dragLine;  // written by the sim thread (DragSampler), read by the view
 
   std::shared_ptr<Timeline> m_timeline = std::make_shared<Timeline>();  // written by the sim thread only
   std::unique_ptr<Worker> m_worker;                                     // state touched only by the sim thread

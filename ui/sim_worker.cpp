@@ -52,6 +52,7 @@ void SimController::Worker::liveChanged(const char* what) {
 }
 
 void SimController::Worker::replaced() {
+  drag.release();         // the dragged disk belonged to the previous run
   lastPublished.reset();  // a new run: its bed version and diagnostics start afresh
   observer.fn = nullptr;  // it belonged to the previous run
   status.clear();
@@ -100,6 +101,34 @@ void SimController::Worker::ObserverSampler::observe(const gran::Simulation& sim
 std::int64_t SimController::Worker::TimelineSampler::nextStep(std::int64_t step) const {
   // The loop asks at the step the simulation is at; Timeline counts from its last kept frame.
   return sim && *sim ? step + timeline->stepsToNext(**sim) : kNever;
+}
+
+void SimController::Worker::DragSampler::update() {
+  if (id < 0 || !sim || !*sim) return;
+  gran::Simulation& s = **sim;
+  const gran::SimParams& p = s.params();
+  const gran::DiskState d = s.disk(id);
+  spring = DragSpring::make(d.mass, p.radius, p.gravity, p.dt);  // follows live changes of dt
+  const double L = s.length();
+  double dx = targetX - d.x;
+  dx -= L * std::round(dx / L);  // the periodic chute: pull along the shorter way
+  double fx = 0, fz = 0;
+  spring.force(dx, targetZ - d.z, d.vx, d.vz, fx, fz);
+  s.setExternalForce(id, fx, fz);
+  std::lock_guard lock(owner->m_dragMutex);
+  owner->m_dragLine = {true, d.x, d.z, d.x + dx, targetZ, id};
+}
+
+void SimController::Worker::DragSampler::release() {
+  if (id >= 0 && sim && *sim) {
+    try {
+      (*sim)->setExternalForce(id, 0, 0);
+    } catch (const std::exception&) {  // a new run without that disk: nothing to remove
+    }
+  }
+  id = -1;
+  std::lock_guard lock(owner->m_dragMutex);
+  owner->m_dragLine = {};
 }
 
 // --- commands ---
@@ -238,6 +267,7 @@ void SimController::Worker::apply(cmd::Restore& c) {
     const gran::StepResult r = restored.step(c.step - kept->step);
     if (!r.ok) throw std::runtime_error("Replaying to the chosen moment failed: " + r.message);
   }
+  drag.release();
   sim.emplace(std::move(restored));
   lastPublished.reset();
   status.clear();
@@ -254,6 +284,46 @@ void SimController::Worker::apply(cmd::Restore& c) {
   QMetaObject::invokeMethod(
       &owner, [o = &owner, p = sim->params(), s = qint64(sim->stepCount())] { emit o->restored(p, s); },
       Qt::QueuedConnection);
+}
+
+void SimController::Worker::apply(cmd::DragStart& c) {
+  if (!sim) return;
+  drag.release();
+  // The disk whose body contains the point, by its stable id (the arrays' order may change).
+  const gran::ParticleData d = sim->particles();
+  const double L = sim->length();
+  double best = INFINITY;
+  for (std::size_t i = 0; i < d.x.size(); ++i) {
+    double dx = c.x - d.x[i];
+    dx -= L * std::round(dx / L);
+    const double dz = c.z - d.z[i], d2 = dx * dx + dz * dz;
+    if (d2 <= d.radius[i] * d.radius[i] && d2 < best) {
+      best = d2;
+      drag.id = d.id[i];
+    }
+  }
+  drag.targetX = c.x;
+  drag.targetZ = c.z;
+  drag.update();
+}
+
+void SimController::Worker::apply(cmd::DragMove& c) {
+  if (!sim || drag.id < 0) return;
+  drag.targetX = c.x;
+  drag.targetZ = c.z;
+  drag.update();
+}
+
+void SimController::Worker::apply(cmd::DragEnd&) { drag.release(); }
+
+void SimController::Worker::apply(cmd::ToggleObstacle& c) {
+  if (!sim) return;
+  if (sim->removeFixedDiskAt(c.x, c.z)) {
+    liveChanged("obstacle removed");
+  } else {
+    sim->addFixedDisk(c.x, c.z, c.r);
+    liveChanged("obstacle placed");
+  }
 }
 
 // --- stepping ---
@@ -286,7 +356,7 @@ void SimController::Worker::stepBatch() {
   }
   // The one observation loop (gran::stepObserved): stretches end at the samplers' steps; the batch ends at n
   // steps or when it has used its wall-time budget, so commands and frames are never far away.
-  gran::Sampler* samplers[] = {&energy, &profile, &observer, &timeline};
+  gran::Sampler* samplers[] = {&energy, &profile, &observer, &timeline, &drag};
   const std::size_t rows = energy.full().size();
   const auto t0 = Clock::now();
   const std::int64_t cpu0 = threadCpuNanoseconds();

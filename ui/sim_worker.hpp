@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 
+#include "drag_spring.hpp"
 #include "energy_series.hpp"
 #include "profile_window.hpp"
 #include "sim_controller.hpp"
@@ -21,6 +22,8 @@ struct SimController::Worker {
   explicit Worker(SimController& controller) : owner(controller) {
     timeline.timeline = owner.m_timeline.get();
     timeline.sim = &sim;
+    drag.owner = &owner;
+    drag.sim = &sim;
   }
 
   SimController& owner;
@@ -63,6 +66,23 @@ struct SimController::Worker {
     std::int64_t nextStep(std::int64_t step) const override;
     void observe(const gran::Simulation& s) override { timeline->observe(s); }
   } timeline;
+  /// The mouse drag's spring (drag_spring.hpp) as a sampler: while a disk is dragged it renews the external
+  /// force on it every spring.every steps, from the disk's state at that step.
+  struct DragSampler : gran::Sampler {
+    SimController* owner = nullptr;
+    std::optional<gran::Simulation>* sim = nullptr;
+    std::int64_t id = -1;  // the dragged disk's stable id; -1: no drag
+    double targetX = 0, targetZ = 0;
+    DragSpring spring;
+    std::int64_t nextStep(std::int64_t step) const override {
+      return id >= 0 ? (step / spring.every + 1) * spring.every : kNever;
+    }
+    void observe(const gran::Simulation&) override { update(); }
+    /// Sets the spring force from the disk's current state and publishes the drag line.
+    void update();
+    /// Ends the drag: the force is removed.
+    void release();
+  } drag;
 
   /// Applies one command; a failure is reported (commandFailed) and changes nothing.
   void apply(Command& c);
@@ -82,6 +102,10 @@ struct SimController::Worker {
   void apply(cmd::Call& c);
   void apply(cmd::SetObserver& c);
   void apply(cmd::Restore& c);
+  void apply(cmd::DragStart& c);
+  void apply(cmd::DragMove& c);
+  void apply(cmd::DragEnd& c);
+  void apply(cmd::ToggleObstacle& c);
 
   bool active() const { return sim && (running || pendingSteps > 0); }
   /// Steps one batch (a few ms of work, cut at the samplers' and the observer's due steps).

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "glossary.hpp"
 #include "gran/core/frame.hpp"
 
 namespace ui {
@@ -17,13 +18,13 @@ StatusReadout::StatusReadout(QStatusBar* bar) : QObject(bar) {
     bar->addPermanentWidget(l);
     return l;
   };
-  m_time = mk("Simulated time");
+  m_time = mk(glossaryTip("t"));
   m_step = mk("Step count");
   m_rate = mk("Steps per second (simulation thread)");
   m_fps = mk("Frames per second drawn");
-  m_n = mk("Number of mobile disks");
-  m_energy = mk("Translational and rotational kinetic energy");
-  m_dt = mk("dt / dt_max, the engine's stability estimate (above 1: expect a blow-up)");
+  m_n = mk(glossaryTip("N"));
+  m_energy = mk(glossaryTip({"E_tr", "E_rot"}));
+  m_dt = mk(glossaryTip({"dt", "dt_max"}, "Marked \xe2\x9a\xa0 and orange above 1: expect a blow-up"));
   // Presentation mode's large text: a status message and all the read-outs do not fit at 1280 px (the message
   // was cut into the time); while a message is shown, the step and the energies make room for it.
   connect(bar, &QStatusBar::messageChanged, this, [this](const QString& m) {

@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "disk_inspector.hpp"
 #include "sim_controller.hpp"
 
 namespace ui {
@@ -57,12 +58,18 @@ ViewportWidget::ViewportWidget(SimController* controller, QWidget* parent) : QWi
   layout->setContentsMargins(0, 0, 0, 0);
   QWidget* container = QWidget::createWindowContainer(m_surface, this);
   container->setFocusPolicy(Qt::NoFocus);
-  container->setToolTip("Drag to pan, wheel to zoom, double-click to fit");
+  container->setToolTip(
+      "Drag a disk to pull it on a spring; drag empty space to pan; wheel to zoom; double-click to fit; click a disk "
+      "to "
+      "inspect it; Shift+click to place an obstacle (on an obstacle: remove it)");
   layout->addWidget(container);
   setMinimumSize(320, 200);
   setFocusPolicy(Qt::StrongFocus);
   setAccessibleName("Chute view");
-  setToolTip("Drag to pan, wheel to zoom, double-click to fit");
+  setToolTip(
+      "Drag a disk to pull it on a spring; drag empty space to pan; wheel to zoom; double-click to fit; click a disk "
+      "to "
+      "inspect it; Shift+click to place an obstacle (on an obstacle: remove it)");
   connect(&m_timer, &QTimer::timeout, this, &ViewportWidget::poll);
   m_timer.start(16);
   m_fpsClock.start();
@@ -371,14 +378,29 @@ void ViewportWidget::mousePressEvent(QMouseEvent* e) {
   if (e->button() == Qt::LeftButton || e->button() == Qt::MiddleButton) {
     m_dragging = true;
     m_lastMouse = e->position().toPoint();
-    if (e->button() == Qt::LeftButton) m_pressAt = m_lastMouse;
-    m_surface->setCursor(Qt::ClosedHandCursor);
+    m_pressOnDisk = false;
+    if (e->button() == Qt::LeftButton) {
+      m_pressAt = m_lastMouse;
+      const auto f = shownFrame();
+      m_pressOnDisk = !(e->modifiers() & Qt::ShiftModifier) && f &&
+                      DiskInspector::pick(*f, transform().toWorld(e->position(), size())) >= 0;
+    }
+    m_surface->setCursor(m_pressOnDisk ? Qt::PointingHandCursor : Qt::ClosedHandCursor);
   }
 }
 
 void ViewportWidget::mouseMoveEvent(QMouseEvent* e) {
   if (!m_dragging) return;
   const QPoint p = e->position().toPoint();
+  if (m_pressOnDisk) {
+    if (!m_diskDragging && (p - m_pressAt).manhattanLength() >= 4) {
+      m_diskDragging = true;
+      emit diskDragStarted(transform().toWorld(QPointF(m_pressAt), size()));
+    }
+    if (m_diskDragging) emit diskDragMoved(transform().toWorld(e->position(), size()));
+    update();  // the spring's line follows the pointer, also while paused
+    return;
+  }
   m_autoFit = false;
   m_view.tilt = currentTilt();
   m_view.panBy(QPointF(p - m_lastMouse));
@@ -387,8 +409,18 @@ void ViewportWidget::mouseMoveEvent(QMouseEvent* e) {
 }
 
 void ViewportWidget::mouseReleaseEvent(QMouseEvent* e) {
-  if (e->button() == Qt::LeftButton && m_dragging && (e->position().toPoint() - m_pressAt).manhattanLength() < 4)
-    emit worldClicked(transform().toWorld(e->position(), size()));
+  if (m_diskDragging) {
+    m_diskDragging = false;
+    emit diskDragEnded();
+  } else if (e->button() == Qt::LeftButton && m_dragging &&
+             (e->position().toPoint() - m_pressAt).manhattanLength() < 4) {
+    const QPointF w = transform().toWorld(e->position(), size());
+    if (e->modifiers() & Qt::ShiftModifier)
+      emit obstacleClicked(w);
+    else
+      emit worldClicked(w);
+  }
+  m_pressOnDisk = false;
   m_dragging = false;
   m_surface->unsetCursor();
 }

@@ -96,6 +96,14 @@ signals:
   void frameShown();
   /// A left click without a drag, at this world point [m] (the inspector picks the disk there).
   void worldClicked(QPointF world);
+  /// Shift + left click at this world point [m]: place or remove an obstacle there.
+  void obstacleClicked(QPointF world);
+  /// A left drag that began on a mobile disk of the shown frame: the spring drag (drag_spring.hpp). Started
+  /// once the pointer has moved a few pixels (a click stays a click), at the press point; then each move; then
+  /// the release. A drag from empty space pans the view instead.
+  void diskDragStarted(QPointF world);
+  void diskDragMoved(QPointF world);
+  void diskDragEnded();
 
 protected:
   void mousePressEvent(QMouseEvent* e) override;
@@ -132,7 +140,9 @@ private:
   bool m_autoFit = true;  // until the user pans or zooms, follow the pile
   QPoint m_lastMouse;
   bool m_dragging = false;
-  QImage m_overlay;                                 // scale bar, colour bar, legend (raster-painted, see paintGL)
+  bool m_pressOnDisk = false;   // the left press hit a mobile disk: a drag pulls it instead of panning
+  bool m_diskDragging = false;  // diskDragStarted was emitted
+  QImage m_overlay;             // scale bar, colour bar, legend (raster-painted, see paintGL)
   std::vector<std::pair<int, int>> m_overlayBands;  // its rows with something drawn [device px]
   ViewTransform m_overlayView;
   std::uint64_t m_overlaySerial = 0;

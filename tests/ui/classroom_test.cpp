@@ -7,6 +7,7 @@
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QToolButton>
+#include <QMenu>
 #include <QPainter>
 #include <QProcess>
 #include <QSignalSpy>
@@ -17,6 +18,7 @@
 #include <algorithm>
 
 #include "action_table.hpp"
+#include "app_options.hpp"
 #include "gran/io/presets.hpp"
 #include "charts_panel.hpp"
 #include "control_panel.hpp"
@@ -131,25 +133,41 @@ private slots:
     QCOMPARE(w.viewport()->shownFrame()->step, std::int64_t(4000));
   }
 
-  void theFirstDemoStartsPausedAtRealTimeWithACaption() {
-    AppOptions o;
-    o.firstDemo = true;
-    MainWindow w(o);
+  /// Issue 16: "if a block with free particles exists anywhere, it becomes the demo a teacher sees first" (study
+  /// (b) found it: the block-free-particles preset). A plain launch (no arguments) starts it paused at 1x real
+  /// time, coloured by cluster, with the first lesson's caption.
+  void theFirstDemoIsTheBlockWithFreeParticlesPausedAtRealTime() {
+    int code = -1;
+    const std::optional<AppOptions> parsed = parseAppOptions({"chute-gui"}, &code);
+    QVERIFY(parsed);
+    QVERIFY(parsed->firstDemo);
+    MainWindow w(*parsed);
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     QTRY_VERIFY_WITH_TIMEOUT(w.controller()->latestFrame() && w.controller()->side(), 20000);
     QTest::qWait(300);
     QVERIFY(!w.controller()->isRunning());
-    QCOMPARE(int(w.controller()->latestFrame()->x.size()), gran::preset("demo").n);
-    QVERIFY(w.caption()->text().contains("Press Space"));
+    QCOMPARE(w.controller()->latestFrame()->step, std::int64_t(0));
+    // The preset's parameters are the ones running (N, angle, the bouncy contact law's gamma_N).
+    const gran::SimParams want = gran::preset("block-free-particles");
+    const auto side = w.controller()->side();
+    QCOMPARE(int(w.controller()->latestFrame()->x.size()), want.n);
+    QCOMPARE(side->params.angle, want.angle);
+    QCOMPARE(side->params.contact.gammaN, want.contact.gammaN);
+    QCOMPARE(side->params.n, want.n);
+    QVERIFY(w.windowTitle().startsWith("block-free-particles"));
+    QCOMPARE(lessons().front().preset, QString("block-free-particles"));
     QVERIFY(w.caption()->isVisible());
+    QVERIFY(w.caption()->text().contains("Press Space"));
+    QVERIFY(w.caption()->text().contains("block"));
+    QVERIFY(w.caption()->text().contains("free grains"));
     // The Play/Pause button says what Space will do: the run is paused, so "Play".
     QToolButton* play = nullptr;
     for (auto* b : w.controls()->findChildren<QToolButton*>())
       if (b->text().remove('&') == "Play" || b->text().remove('&') == "Pause") play = b;
     QVERIFY(play);
     QCOMPARE(play->text().remove('&'), QString("Play"));
-    QCOMPARE(w.viewport()->viewStyle().mode, ColorMode::Speed);
+    QCOMPARE(w.viewport()->viewStyle().mode, ColorMode::Cluster);
     // Speed: 1x real time (one simulated second per second of wall time).
     const auto spins = w.controls()->findChildren<QDoubleSpinBox*>();
     bool oneX = false;
@@ -159,6 +177,31 @@ private slots:
     // Loading another preset hides the caption.
     w.loadPreset("smoke");
     QVERIFY(!w.caption()->isVisible());
+  }
+
+  /// Issue 13 at 1280x720: the Lessons dock used to open as a third column on the right and narrowed the view;
+  /// it is a tab beside the Controls now, so the view keeps its width.
+  void theLessonsDockDoesNotNarrowTheView() {
+    AppOptions o;
+    o.preset = "smoke";
+    o.paused = true;
+    o.size = QSize(1280, 720);
+    MainWindow w(o);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QTRY_VERIFY_WITH_TIMEOUT(w.controller()->latestFrame(), 20000);
+    QTest::qWait(200);
+    const int width = w.viewport()->width();
+    QAction* lessonsAction = nullptr;
+    for (QAction* a : w.actionTable()->menu("&Help")->actions())
+      if (a->text().remove('&') == "Lessons") lessonsAction = a;
+    QVERIFY(lessonsAction);
+    lessonsAction->trigger();
+    auto* dock = w.findChild<QDockWidget*>("LessonsDock");
+    QTRY_VERIFY(dock->isVisible());
+    QTest::qWait(200);
+    QCOMPARE(w.viewport()->width(), width);
+    QVERIFY(w.tabifiedDockWidgets(w.findChild<QDockWidget*>("ControlsDock")).contains(dock));
   }
 
   void thePapersTimeStepBlowsUpAndTheHistoryStays() {
@@ -189,7 +232,7 @@ private slots:
       if (!p.allowUnstableDt) p.validate();  // throws with the field named
       QVERIFY(!l.caption.isEmpty() && !l.details.isEmpty());
     }
-    QVERIFY(lessons().size() >= 4 && lessons().size() <= 6);
+    QVERIFY(lessons().size() >= 4);
   }
 
   void aLiveRecordingWritesAVideo() {
@@ -263,11 +306,12 @@ private slots:
     saveShot(w, "inspector.png");
     w.findChild<QDockWidget*>("InspectorDock")->hide();
 
-    // Lessons: the first demo with its caption and the panel.
+    // Lessons: the first demo (the block with free grains, 20 s in: the block has formed) and the panel.
     w.startLesson(0);
     w.findChild<QDockWidget*>("LessonsDock")->show();
+    w.findChild<QDockWidget*>("LessonsDock")->raise();
     QTRY_VERIFY_WITH_TIMEOUT(c->latestFrame()->step == 0, 20000);
-    runSteps(c, 30000);
+    runSteps(c, std::llround(20.0 / c->side()->params.dt));
     saveShot(w, "lessons.png");
     w.findChild<QDockWidget*>("LessonsDock")->hide();
 
@@ -278,6 +322,32 @@ private slots:
     QTest::qWait(1200);
     saveShot(w, "presentation-1280x720.png");
     presentation->trigger();
+    QTest::qWait(600);
+
+    // Pillars: the lesson 15 s in, a disk pulled on the spring (the orange line), in the dark theme.
+    int pillars = -1;
+    for (std::size_t i = 0; i < lessons().size(); ++i)
+      if (lessons()[i].title.startsWith("Pillars")) pillars = int(i);
+    QVERIFY(pillars >= 0);
+    w.setTheme(Theme::Dark);
+    w.startLesson(pillars);
+    QTRY_VERIFY_WITH_TIMEOUT(c->side() && c->side()->scenarioName == "steady-rough" && c->latestFrame()->step == 0,
+                             20000);
+    runSteps(c, std::llround(15.0 / c->side()->params.dt));
+    QTest::qWait(300);
+    ViewportWidget* v = w.viewport();
+    auto pf = v->shownFrame();
+    std::size_t top = 0;
+    for (std::size_t i = 0; i < pf->z.size(); ++i)
+      if (pf->z[i] > pf->z[top]) top = i;
+    const QPoint from = v->transform().toScreen(pf->x[top], pf->z[top], v->size()).toPoint();
+    QTest::mousePress(v->surfaceWindow(), Qt::LeftButton, Qt::NoModifier, from);
+    QTest::mouseMove(v->surfaceWindow(), from + QPoint(-10, -10));
+    QTest::mouseMove(v->surfaceWindow(), from + QPoint(-90, -60));
+    runSteps(c, std::llround(0.3 / c->side()->params.dt));
+    saveShot(w, "pillars-dark-1280x720.png");
+    QTest::mouseRelease(v->surfaceWindow(), Qt::LeftButton, Qt::NoModifier, from + QPoint(-90, -60));
+    w.setTheme(Theme::Light);
   }
 };
 

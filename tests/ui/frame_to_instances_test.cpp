@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The pure mapping layer, without GL: frame -> instances, colour maps, view transform, and the sim-thread
 // helpers (energy decimation, profile window).
+#include <QImage>
+#include <QPainter>
 #include <QTest>
 
 #include <cmath>
@@ -253,6 +255,34 @@ private slots:
     QVERIFY(!p.h.empty());
     QVERIFY(p.tEnd - p.tStart > 0);
     QVERIFY(p.tEnd <= sim.time() + 1e-12);
+  }
+
+  /// Issue 13, presentation mode on the light theme: the plate behind an overlay text must be visible against
+  /// the light background (an outline) and hide the disks under it (nearly opaque). Before: the background
+  /// colour at 0.78 and no outline, so a plate on the background was invisible and disks showed through.
+  void overlayPlatesAreVisibleOnTheLightTheme() {
+    SceneOptions o;  // the light theme's colours
+    QImage img(200, 100, QImage::Format_ARGB32);
+    img.fill(o.background);
+    QImage disks(200, 100, QImage::Format_ARGB32);
+    disks.fill(QColor(0xfd, 0xe7, 0x25));  // viridis yellow, the fastest disks
+    {
+      QPainter p(&img);
+      paintPlate(p, QRectF(20, 20, 60, 40), o);  // on the background
+      QPainter q(&disks);
+      paintPlate(q, QRectF(120, 20, 60, 40), o);  // on disks
+    }
+    auto dist = [](QColor a, QColor b) {
+      return std::abs(a.red() - b.red()) + std::abs(a.green() - b.green()) + std::abs(a.blue() - b.blue());
+    };
+    // The outline (the plate is 4 px larger than the text's rectangle) stands out from the background.
+    int edge = 0;
+    for (int y = 10; y < 30; ++y) edge = std::max(edge, dist(img.pixelColor(16, y), o.background));
+    QVERIFY2(edge > 60, qPrintable(QString("outline contrast %1").arg(edge)));
+    // Inside, the plate is the background colour with at most 12% of the disk colour showing through.
+    const QColor inside = disks.pixelColor(150, 40);
+    QVERIFY2(dist(inside, o.background) < 0.12 * dist(QColor(0xfd, 0xe7, 0x25), o.background),
+             qPrintable(inside.name()));
   }
 };
 

@@ -15,6 +15,7 @@
 
 #include "charts_panel.hpp"
 #include "control_panel.hpp"
+#include "disk_inspector.hpp"
 #include "main_window.hpp"
 #include "sim_controller.hpp"
 #include "step_profile_panel.hpp"
@@ -260,7 +261,15 @@ private slots:
     QWindow* gl = v->surfaceWindow();
     QVERIFY(gl);
     const ViewTransform before = v->transform();
-    const QPoint a(gl->width() / 2, gl->height() / 2), b = a + QPoint(80, 0);
+    // From a point with no disk under it (a drag that starts on a disk pulls the disk: mouse_test).
+    QPoint a(gl->width() / 2, gl->height() / 2);
+    for (int y = 8; y < gl->height() && a.y() == gl->height() / 2; y += 16)
+      for (int x = 8; x < gl->width(); x += 16)
+        if (DiskInspector::pick(*v->shownFrame(), v->transform().toWorld(QPointF(x, y), v->size())) < 0) {
+          a = QPoint(x, y);
+          break;
+        }
+    const QPoint b = a + QPoint(80, 0);
     QTest::mousePress(gl, Qt::LeftButton, Qt::NoModifier, a);
     QTest::mouseMove(gl, b);
     QTest::mouseRelease(gl, Qt::LeftButton, Qt::NoModifier, b);
