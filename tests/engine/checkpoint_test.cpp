@@ -186,7 +186,7 @@ TEST(Checkpoint, BadFilesGiveClearErrors) {
 // is deterministic, so the new engine must continue it exactly as the old one did. They pin this toolchain
 // (GCC 12, x86-64, -ffp-contract=off); regenerate them only with a build of 21f0ba8, never from this code.
 TEST(Checkpoint, VersionTwoFileFromBeforeReorderingLoadsAndContinuesBitForBit) {
-  Simulation sim = loadCheckpoint(std::string(CHUTE_TEST_DATA) + "/smoke_state_v2.chk");
+  Simulation sim = loadCheckpoint(std::string(GRAN_TEST_DATA) + "/smoke_state_v2.chk");
   EXPECT_EQ(sim.stepCount(), 30000);
   EXPECT_EQ(sim.stateHash(), 0x61f23b17e147427aULL);
   for (std::size_t k = 0; k < sim.impl().s.ids.size(); ++k) ASSERT_EQ(sim.impl().s.ids[k], k);

@@ -14,9 +14,11 @@ namespace gran {
 namespace {
 
 // Version 2: the wrap counters are 64-bit (issue 11: a 32-bit counter could overflow) and the energy balance's
-// reference is stored. Version 3 (issue 15): the disks' user ids (the spatial order, reorder.cpp) and the
-// rebuild counter that schedules the reordering. Versions 1 and 2 are still read (ids in user order).
-constexpr std::uint32_t kStateVersion = 3;
+// reference is stored. Version 3: every disk's mass and inverse moment of inertia follow its radius (scenario
+// version 2 gives them per disk). Version 4 (issue 15): the disks' user ids (the spatial order, reorder.cpp)
+// and the rebuild counter that schedules the reordering. Versions 1 to 3 are still read: their disks are in
+// user order; versions 1 and 2 get the scenario's masses and inertias, as when they were written.
+constexpr std::uint32_t kStateVersion = 4;
 
 class Writer {
 public:
@@ -107,7 +109,7 @@ public:
     pod(s.balanceW);
     pod(s.balanceSet);
   }
-  /// Versions 1 and 2 have no ids: the disks are in user order, and the reordering schedule starts again.
+  /// Versions 1 to 3 have no ids: the disks are in user order, and the reordering schedule starts again.
   bool legacyOrder = false;
   template <class S>
   void order(S& s) {
@@ -191,6 +193,8 @@ std::vector<unsigned char> Simulation::serialize() const {
   dynamic(w, s, angle);
   w.str(rngText(m.s.rng));
   w.vec(m.c.radius);
+  w.vec(m.c.mass);
+  w.vec(m.c.invInertia);
   w.vec(m.energyHistory);
   return w.out;
 }
@@ -203,7 +207,7 @@ Simulation Simulation::deserialize(const std::vector<unsigned char>& bytes) {
     throw std::runtime_error("state: format version " + std::to_string(version) + " is not supported (expected 1 to " +
                              std::to_string(kStateVersion) + ")");
   r.legacyWraps = version == 1;
-  r.legacyOrder = version < 3;
+  r.legacyOrder = version < 4;
   auto impl = std::make_unique<Impl>();
   Impl& m = *impl;
   std::string json;
@@ -225,6 +229,11 @@ Simulation Simulation::deserialize(const std::vector<unsigned char>& bytes) {
   is >> s.rng;
   if (!is) throw std::runtime_error("state: bad random-number state");
   r.vec(m.c.radius);
+  const bool bodies = version >= 3;
+  if (bodies) {
+    r.vec(m.c.mass);
+    r.vec(m.c.invInertia);
+  }
   r.vec(m.energyHistory);
   if (!r.done()) throw std::runtime_error("state: trailing bytes");
   const auto n = static_cast<std::uint64_t>(std::max(s.n, 0));
@@ -234,6 +243,20 @@ Simulation Simulation::deserialize(const std::vector<unsigned char>& bytes) {
     for (std::size_t i = 0; i < n; ++i)
       m.c.rMax = std::max(m.c.rMax, std::isfinite(m.c.radius[i]) ? m.c.radius[i] : 0.0);
   m.validateRestored();
+  if (!bodies) {
+    m.ruleBodies();
+  } else {
+    if (m.c.mass.size() != n || m.c.invInertia.size() != n)
+      throw ValidationError(
+          "state field 'mass': the per-disk masses and inertias do not hold n = " + std::to_string(n) + " values");
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!(m.c.mass[i] >= 1e-9 && m.c.mass[i] <= 1e9))
+        throw ValidationError("state field 'mass[" + std::to_string(i) + "]': is outside [1e-9, 1e9] kg");
+      if (!(m.c.invInertia[i] >= 0 && std::isfinite(m.c.invInertia[i])))
+        throw ValidationError("state field 'inverse_inertia[" + std::to_string(i) +
+                              "]': is not a finite number >= 0 (0: fixed_rotation)");
+    }
+  }
   m.vx.assign(n, 0.0);
   m.vz.assign(n, 0.0);
   m.om.assign(n, 0.0);

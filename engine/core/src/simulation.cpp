@@ -45,24 +45,37 @@ void Simulation::Impl::setGravity() {
   c.gz = -p.gravity * std::cos(p.angle);
 }
 
-void Simulation::Impl::initConstants() {
+detail::Body Simulation::Impl::ruleBody(double r) const {
+  // Same material: mass scales with area (2D), M at radius R; I by the scenario's rule (physics.md §1.4).
+  const double iFactor = p.inertia == Inertia::Disk ? 0.5 : 0.4;
+  const double m = p.mass * (r / p.radius) * (r / p.radius);
+  return {m, 1.0 / (iFactor * m * r * r)};
+}
+
+void Simulation::Impl::ruleBodies() {
   const auto n = static_cast<std::size_t>(s.n);
   c.mass.resize(n);
-  c.invMass.resize(n);
   c.invInertia.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const detail::Body b = ruleBody(c.radius[i]);
+    c.mass[i] = b.mass;
+    c.invInertia[i] = b.invInertia;
+  }
+}
+
+void Simulation::Impl::initConstants() {
+  // c.radius, c.mass and c.invInertia are per disk (set with the disks, stored in checkpoints); the rest is
+  // derived from them and the parameters.
+  const auto n = static_cast<std::size_t>(s.n);
+  c.invMass.resize(n);
   c.meffBed.resize(n);
-  const double iFactor = p.inertia == Inertia::Disk ? 0.5 : 0.4;  // physics.md §1.4
   c.rMax = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const double r = c.radius[i];
-    // Same material: mass scales with area (2D), M at radius R.
-    const double m = p.mass * (r / p.radius) * (r / p.radius);
-    c.mass[i] = m;
+    const double m = c.mass[i];
     c.invMass[i] = 1.0 / m;
-    c.invInertia[i] = 1.0 / (iFactor * m * r * r);
     // physics.md §1.3: literal M_eff = M/2 for every contact; physical M_eff = m for a fixed partner.
     c.meffBed[i] = p.contact.bedMass == BedMassRule::Literal ? 0.5 * m : m;
-    c.rMax = std::max(c.rMax, r);
+    c.rMax = std::max(c.rMax, c.radius[i]);
   }
   c.Rs = p.bed.radiusRatio * p.radius;
   c.uniformMeff = n > 0 ? 0.5 * c.mass[0] : 0.0;
@@ -120,6 +133,7 @@ void Simulation::Impl::buildLattice() {
     s.X[0][i] = x;
     s.Z[0][i] = z;
   }
+  ruleBodies();
 }
 
 void Simulation::Impl::buildExplicit() {
@@ -127,6 +141,8 @@ void Simulation::Impl::buildExplicit() {
   for (const auto& q : p.particles) n += q.fixed ? 0 : 1;
   s.n = n;
   c.radius.clear();
+  c.mass.clear();
+  c.invInertia.clear();
   allocate();
   int i = 0;
   for (const auto& q : p.particles) {
@@ -138,6 +154,14 @@ void Simulation::Impl::buildExplicit() {
       continue;
     }
     c.radius.push_back(r);
+    // Scenario version 2: the particle's own mass and inertia where given, else the rules.
+    const detail::Body rule = ruleBody(r);
+    const double mass = q.mass > 0 ? q.mass : rule.mass;
+    const double iFactor = p.inertia == Inertia::Disk ? 0.5 : 0.4;
+    double invI = q.inertia > 0 ? 1.0 / q.inertia : (q.mass > 0 ? 1.0 / (iFactor * mass * r * r) : rule.invInertia);
+    if (q.fixedRotation) invI = 0.0;  // infinite inertia: no torque turns it (omega is 0, checked by validate)
+    c.mass.push_back(mass);
+    c.invInertia.push_back(invI);
     s.X[0][i] = q.x - s.length * std::floor(q.x / s.length);
     s.Z[0][i] = q.z;
     s.X[1][i] = q.vx * s.dt;
@@ -156,7 +180,7 @@ void Simulation::Impl::checkExplicitParticles() {
   if (ov.coincident || ov.ratio > p.guard.maxOverlap) {
     const bool bedPartner = ov.jFixed && ov.j < s.bedCount;
     ov.i = mobileIdx[static_cast<std::size_t>(ov.i)];
-    if (!bedPartner)
+    if (!bedPartner && !ov.jWall)
       ov.j = ov.jFixed ? fixedIdx[static_cast<std::size_t>(ov.j)] : mobileIdx[static_cast<std::size_t>(ov.j)];
     throw ValidationError(overlapMessage(ov, "particles", bedPartner ? "bed disk" : "particles"));
   }
@@ -495,7 +519,12 @@ void Simulation::addFixedDisk(double x, double z, double radius) {
   m.s.fixX.push_back(std::min(x - L * std::floor(x / L), std::nextafter(L, 0.0)));
   m.s.fixZ.push_back(z);
   m.s.fixR.push_back(radius);
-  m.resolveOverlaps(0.1 * m.p.guard.maxOverlap * m.c.Rs);
+  // Lift the disks it overlaps until they overlap nothing by more than the deepest contact of the state
+  // already has (the last force pass's): contacts that exist stay as they are, new ones are no deeper, so the
+  // change adds no more elastic energy than the pile holds per contact. (A fixed allowance such as the bed
+  // change's 0.1 max_overlap R_S stores 90 J per contact with the bouncy presets' stiff k_N = 2e5: the
+  // pillars lesson's pile started 700 J above its energy.)
+  m.resolveOverlaps(m.maxXi);
   m.fixedDisksChanged();
 }
 
@@ -542,6 +571,15 @@ const std::vector<FixedDisk>& Simulation::fixedDisks() const {
   return m.fixedCache;
 }
 
+bool Simulation::bodiesByRule() const {
+  const Impl& m = *m_impl;
+  for (int i = 0; i < m.s.n; ++i) {
+    const detail::Body b = m.ruleBody(m.c.radius[i]);
+    if (b.mass != m.c.mass[i] || b.invInertia != m.c.invInertia[i]) return false;
+  }
+  return true;
+}
+
 Energies Simulation::energies() const { return m_impl->energies(); }
 
 Energies Simulation::Impl::energies() const {
@@ -553,7 +591,10 @@ Energies Simulation::Impl::energies() const {
     const double vxi = s.X[1][i] * invDt, vzi = s.Z[1][i] * invDt, w = s.W[1][i] * invDt;
     const double mi = m.c.mass[i];
     e.translational += 0.5 * mi * (vxi * vxi + vzi * vzi);
-    e.rotational += 0.5 * w * w / m.c.invInertia[i];
+    e.px += mi * vxi;
+    e.pz += mi * vzi;
+    e.meanVx += vxi;
+    if (m.c.invInertia[i] > 0) e.rotational += 0.5 * w * w / m.c.invInertia[i];  // 0: fixed_rotation, w = 0
     const double xu = s.X[0][i] + s.wraps[i] * s.length;
     e.potential += mi * m.p.gravity * (s.Z[0][i] * ca + xu * sa);
   }
@@ -578,7 +619,14 @@ Energies Simulation::Impl::energies() const {
         add(detail::minImage(s.X[0][i] - s.fixX[j], L, hL), s.Z[0][i] - s.fixZ[j], m.c.radius[i] + s.fixR[j]);
     }
   }
+  // Walls: the same potential of the overlap along the wall's normal (contact_law.hpp, wallGeometry).
+  for (const WallParams& w : m.p.walls)
+    for (int i = 0; i < s.n; ++i) {
+      const double xi = m.c.radius[i] - w.normal * (s.Z[0][i] - w.z);
+      if (xi > 0) e.elastic += detail::elasticEnergy(k, xi);
+    }
   e.dissipated = s.dissipated;
+  if (s.n > 0) e.meanVx /= s.n;
   return e;
 }
 
@@ -587,7 +635,10 @@ void Simulation::particles(ParticleData& out) const {
   const auto n = static_cast<std::size_t>(s.n);
   const double invDt = 1.0 / s.dt;
   const auto& rad = m_impl->c.radius;
-  for (auto* v : {&out.x, &out.z, &out.vx, &out.vz, &out.omega, &out.phi, &out.radius}) v->resize(n);
+  const auto& mass = m_impl->c.mass;
+  const auto& invI = m_impl->c.invInertia;
+  for (auto* v : {&out.x, &out.z, &out.vx, &out.vz, &out.omega, &out.phi, &out.radius, &out.mass, &out.inertia})
+    v->resize(n);
   out.id.resize(n);
   // In user order: the disk at engine index i goes to entry ids[i] (reorder.cpp), so callers never see the
   // engine's internal order.
@@ -600,6 +651,8 @@ void Simulation::particles(ParticleData& out) const {
     out.omega[u] = s.W[1][i] * invDt;
     out.phi[u] = s.W[0][i];
     out.radius[u] = rad[i];
+    out.mass[u] = mass[i];
+    out.inertia[u] = invI[i] > 0 ? 1.0 / invI[i] : std::numeric_limits<double>::infinity();
     out.id[u] = static_cast<std::int64_t>(u);
   }
 }

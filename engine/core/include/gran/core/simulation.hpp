@@ -19,6 +19,8 @@ struct Energies {
   double potential = 0;      ///< sum m g z cos(alpha) + m g x_unwrapped sin(alpha), z from the bed line
   double elastic = 0;        ///< sum over contacts 2/5 k_N xi^2.5
   double dissipated = 0;     ///< work done by the dashpots and shear forces since the start (>= 0)
+  double px = 0, pz = 0;     ///< total momentum sum m v of the mobile disks [kg m/s]
+  double meanVx = 0;         ///< number mean of v_x over the mobile disks [m/s]
 };
 
 /// The time-step stability estimate (physics.md §2.4, §2.5).
@@ -70,6 +72,8 @@ struct ClusterSummary {
 /// internally (a space-filling curve, docs/ARCHITECTURE.md "Spatial order"); no caller ever sees that order.
 struct ParticleData {
   std::vector<double> x, z, vx, vz, omega, phi, radius;  ///< [m], [m/s], [rad/s], [rad], [m]
+  std::vector<double> mass;                              ///< [kg]
+  std::vector<double> inertia;                           ///< moment of inertia [kg m^2]; +inf: fixed_rotation
   std::vector<std::int64_t> id;                          ///< the user id: id[u] = u, stable for the whole run
 };
 
@@ -124,9 +128,9 @@ public:
   void clearExternalForces();
   /// Mobile disk `id`'s current state. Throws ValidationError for an unknown id.
   DiskState disk(std::int64_t id) const;
-  /// Adds a fixed disk (an obstacle) at (x, z) of radius r in [0.01 R, 100 R]; x is wrapped into [0, L).
-  /// Mobile disks it overlaps are lifted clear of it (as after a bed change: moved, never exploded); the
-  /// neighbour rows are rebuilt and bedVersion() changes. Throws ValidationError for bad values.
+  /// Adds a fixed disk (an obstacle) at (x, z) of radius r in [0.01 R, 100 R]; x is wrapped into [0, L). Mobile
+  /// disks it overlaps are lifted (no new contact deeper than the state's deepest); the neighbour rows are
+  /// rebuilt and bedVersion() changes. Throws ValidationError for bad values.
   void addFixedDisk(double x, double z, double radius);
   /// Removes the obstacle (a fixed disk that is not part of the bed) whose disk contains (x, z); the
   /// contacts with it end (the shear force has no memory, physics.md §1.3: no spring to drop). Returns false,
@@ -147,6 +151,9 @@ public:
   double length() const;  ///< fitted chute length L [m]
   int mobileCount() const;
   const std::vector<FixedDisk>& fixedDisks() const;
+  /// Whether every mobile disk has the mass and inertia of the scenario's rules (M at R scaled with area, the
+  /// `inertia` rule): false when a scenario (version 2) gave a disk its own mass, inertia or fixed_rotation.
+  bool bodiesByRule() const;
   std::int64_t bedVersion() const;  ///< bumped whenever the fixed disks change
   Energies energies() const;
   Stability stability() const;
