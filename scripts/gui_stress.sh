@@ -114,11 +114,16 @@ xvfb-run -a -s "-screen 0 1600x1000x24" bash -c '
       *) xdotool key "$key" 2>/dev/null || true ;;
     esac
     echo "$n $key $closed" >> "'"$LOG"'.keys"
+    # STRESS_SHOTS=DIR: a screenshot every 20 commands, to see afterwards what the keys did.
+    if [ -n "'"${STRESS_SHOTS:-}"'" ] && [ $((n % 20)) -eq 0 ]; then
+      ffmpeg -loglevel error -y -f x11grab -video_size 1600x1000 -i "$DISPLAY" -frames:v 1 "'"${STRESS_SHOTS:-}"'/$n.png" || true
+    fi
     n=$((n + 1))
     sleep 0.$((RANDOM % 5))
   done
   kill -0 $gui || { echo "gui_stress: chute-gui died" >&2; exit 1; }
-  focus
+  # A dialog can open another one (a file dialog its "File not found" box): close them all before quitting.
+  for _ in $(seq 10); do focus; sleep 1; [ -z "$(dialogs)" ] && break; done
   xdotool key ctrl+q
   for _ in $(seq 30); do kill -0 $gui 2>/dev/null || break; sleep 1; done
   if kill -0 $gui 2>/dev/null; then
