@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "gran/core/simulation.hpp"
+#include "gran/io/presets.hpp"
 #include "test_helpers.hpp"
 
 namespace {
@@ -126,6 +127,40 @@ TEST(Interaction, AnObstacleOnTopOfADiskLiftsItAndTheBedCannotBeRemoved) {
   const Simulation copy = Simulation::deserialize(sim.serialize());
   EXPECT_EQ(copy.fixedDisks().size(), sim.fixedDisks().size());
   EXPECT_EQ(copy.stateHash(), sim.stateHash());
+}
+
+}  // namespace
+
+namespace {
+
+// A live bed change (the GUI's roughness slider) on a settled pile with the bouncy presets' stiff contacts
+// (k_N = 2e5): the disks the new bed overlaps are lifted until no contact is deeper than the pile's deepest
+// (the last force pass's xi_max), so every contact after the change stores at most 2/5 k_N xi_max^2.5, and a
+// pile of n disks on b bed disks has at most 3 (n + b) contacts (the contact graph of disks is planar).
+// That is the tolerance: a few J here, against 720 J (rough -> smooth) and 6300 J (smooth -> rough) that a
+// fixed 0.1 R_S allowance stored in a pile holding 0.1 J.
+TEST(Interaction, ALiveBedChangeOnASettledBouncyPileAddsNoElasticEnergy) {
+  using namespace gran;
+  SimParams p = preset("bouncy");
+  p.angle = 0;  // no slope: the pile comes to rest and nothing but the change can feed it
+  p.n = 60;
+  p.length = 20.0;
+  for (const double r0 : {1.0, 0.0}) {
+    p.bed.roughness = r0;
+    Simulation sim(p);
+    ASSERT_TRUE(sim.step(100000).ok);  // 20 sqrt(R/g): settled
+    const Energies before = sim.energies();
+    const double xiMax = sim.maxOverlapRatio() * p.bed.radiusRatio * p.radius;  // the ratio is to R_S
+    sim.setRoughness(1.0 - r0);
+    const Energies after = sim.energies();
+    const int contactsMax = 3 * (p.n + sim.bedDiskCount());
+    const double tolerance = contactsMax * 0.4 * p.contact.kN * std::pow(xiMax, 2.5);
+    EXPECT_LT(tolerance, 5.0) << r0;  // 2.8 J and 1.6 J
+    EXPECT_LE(after.elastic, before.elastic + tolerance) << r0;
+    // The pile stays a pile: it takes the new bed without being thrown about.
+    ASSERT_TRUE(sim.step(20000).ok) << r0;
+    EXPECT_LT(sim.energies().translational, 10.0) << r0;  // 180 J and 2060 J with the fixed allowance
+  }
 }
 
 }  // namespace

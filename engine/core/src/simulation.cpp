@@ -294,9 +294,11 @@ void Simulation::setRoughness(double r) {
     m.s.X[0][i] = std::min(m.s.X[0][i] * scale, std::nextafter(m.s.length, 0.0));
     m.s.refX[i] *= scale;
   }
-  // Lift disks that now overlap the bed (or, after a compression, each other) more than a safe amount,
-  // so the change never injects energy (issue 3: "moved, never exploded").
-  m.resolveOverlaps(0.1 * m.p.guard.maxOverlap * m.c.Rs);
+  // Lift disks that now overlap the bed (or, after a compression, each other) until no contact is deeper than
+  // the state's deepest (the last force pass's), as addFixedDisk does: the change stores no more elastic energy
+  // per contact than the pile already holds (issue 3: "moved, never exploded"). A fixed 0.1 max_overlap R_S
+  // allowance stored up to 90 J per new contact with the bouncy presets' k_N = 2e5.
+  m.resolveOverlaps(m.maxXi);
   m.listValid = false;
   m.rebuildNeighbours(false);
   m.s.balanceSet = 0;  // the state was changed from outside: the energy balance starts again

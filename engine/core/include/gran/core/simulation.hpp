@@ -97,7 +97,8 @@ public:
   // --- live changes, applied between steps ---
   /// Turns gravity (the chute is not tilted, gravity is). [rad]
   void setAngle(double alphaRad);
-  /// Rebuilds the bed with roughness r in [0,1]; mobile disks overlapping the new bed are lifted.
+  /// Rebuilds the bed with roughness r in [0,1]; mobile disks overlapping the new bed are lifted (no new contact
+  /// deeper than the state's deepest, as in addFixedDisk).
   void setRoughness(double r);
   /// Changes dt [s], rescaling the Gear derivatives. Throws ValidationError if above the limit
   /// and allowUnstable is false.
