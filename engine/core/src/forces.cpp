@@ -243,15 +243,14 @@ void forcePass(Simulation::Impl& m, const std::function<void(std::size_t, std::s
   // chunk's phase 2 reads them as reactions); what only the chunk's own phase 2 reads into a buffer of this
   // thread that is reused chunk after chunk, so it stays in cache and never travels to memory (issue 15),
   // unless `local` is false (a boundary chunk of the threaded pass). The values are the same either way.
-  struct Local {
-    std::vector<double> mti, mdiss, bfx, bfz, bti, bdiss;
-  };
-  thread_local Local buf;
+  // One buffer per block (m.slotScratch): a block's chunks run one after another on one thread.
+  using Scratch = Simulation::Impl::SlotScratch;
+  m.slotScratch.resize(static_cast<std::size_t>(pool ? std::max(1, std::min(pool->size(), chunks)) : 1));
   struct Views {
     SlotOutput outM, outF;
     OwnSlots own;
   };
-  auto views = [&](int ch, bool local) {
+  auto views = [&](int ch, bool local, Scratch& buf) {
     const int i0 = ch * kChunk, i1 = std::min(n, (ch + 1) * kChunk);
     const std::size_t mk0 = mStart[i0], mk1 = mStart[i1], bk0 = bStart[i0], bk1 = bStart[i1];
     Views v;
@@ -273,9 +272,9 @@ void forcePass(Simulation::Impl& m, const std::function<void(std::size_t, std::s
   };
   // Phase 1 also reduces its chunk's overlap, contact count and power (the power in a fixed order, counted
   // from the chunk's first slot whatever the buffer).
-  auto phase1 = [&](int ch, bool local) {
+  auto phase1 = [&](int ch, bool local, Scratch& buf) {
     const int i0 = ch * kChunk, i1 = std::min(n, (ch + 1) * kChunk);
-    const Views v = views(ch, local);
+    const Views v = views(ch, local, buf);
     const SlotCounts a = slots<MobileCfg>(inM, v.outM, mStart[i0], mStart[i1]);
     const SlotCounts b = slots<FixedCfg>(inF, v.outF, bStart[i0], bStart[i1]);
     Sums& sums = chunkSums[ch];
@@ -284,8 +283,8 @@ void forcePass(Simulation::Impl& m, const std::function<void(std::size_t, std::s
     sums.diss = detail::fixedOrderSum(v.outM.diss + (mStart[i0] - v.outM.lBase), 0, mStart[i1] - mStart[i0]) +
                 detail::fixedOrderSum(v.outF.diss + (bStart[i0] - v.outF.lBase), 0, bStart[i1] - bStart[i0]);
   };
-  auto phase2 = [&](int ch, bool local) {
-    gatherChunk<BigLaw>(m, big, ch, views(ch, local).own, chunkSums[ch]);
+  auto phase2 = [&](int ch, bool local, Scratch& buf) {
+    gatherChunk<BigLaw>(m, big, ch, views(ch, local, buf).own, chunkSums[ch]);
     if (tail) (*tail)(static_cast<std::size_t>(ch) * kChunk, static_cast<std::size_t>(std::min(n, (ch + 1) * kChunk)));
   };
   if (!pool) {
@@ -295,10 +294,11 @@ void forcePass(Simulation::Impl& m, const std::function<void(std::size_t, std::s
     // phase 1 of chunk c reads only disks i >= c's first disk and partners j > i, which no earlier chunk's
     // phase 2 (or tail) writes; phase 2 of chunk c needs the slots of owners i <= its disks (own slots and
     // reactions of owners i < j), all evaluated by then. The profile reads the clock twice per chunk here.
+    Scratch& buf = m.slotScratch[0];
     for (int ch = 0; ch < chunks; ++ch) {
-      phase1(ch, true);
+      phase1(ch, true, buf);
       m.lap(&StepProfile::pairs);
-      phase2(ch, true);
+      phase2(ch, true, buf);
       m.lap(&StepProfile::correct);
     }
   } else {
@@ -318,15 +318,16 @@ void forcePass(Simulation::Impl& m, const std::function<void(std::size_t, std::s
       for (int ch = blockBegin(t); ch < e; ++ch)
         if (m.chunkReach[static_cast<std::size_t>(ch)] >= e) {
           early[static_cast<std::size_t>(ch)] = 1;
-          phase1(ch, false);
+          phase1(ch, false, m.slotScratch[static_cast<std::size_t>(t)]);  // not local: the buffer is unused
         }
     });
     m.lap(&StepProfile::pairs);
     detail::runChunks(pool, blocks, [&](int t) {
+      Scratch& buf = m.slotScratch[static_cast<std::size_t>(t)];
       for (int ch = blockBegin(t), e = blockBegin(t + 1); ch < e; ++ch) {
         const bool local = !early[static_cast<std::size_t>(ch)];
-        if (local) phase1(ch, true);
-        phase2(ch, local);
+        if (local) phase1(ch, true, buf);
+        phase2(ch, local, buf);
       }
     });
     m.lap(&StepProfile::correct);

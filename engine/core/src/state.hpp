@@ -91,8 +91,14 @@ struct Simulation::Impl {
   std::vector<std::uint32_t> incomingRow;  // per entry of nbIncoming: its row (the partner j)
   std::vector<int> chunkReach;             // per force-pass chunk: the last chunk holding a partner of its disks
   std::vector<char> chunkEarly;            // scratch of the threaded force pass (forces.cpp)
-  struct SlotArrays {                      // per slot: phase 1 of the force pass (contact_slots.hpp); what only
-                                           // the owner's chunk reads is kept here only for threaded passes
+  // Per-block scratch of the force pass (forces.cpp): the slot values only a chunk's own phase 2 reads. Owned
+  // here, one per block, rather than thread_local: freed with the simulation, never shared between two.
+  struct SlotScratch {
+    std::vector<double> mti, mdiss, bfx, bfz, bti, bdiss;
+  };
+  std::vector<SlotScratch> slotScratch;
+  struct SlotArrays {  // per slot: phase 1 of the force pass (contact_slots.hpp); what only
+                       // the owner's chunk reads is kept here only for threaded passes
     std::vector<double> fx, fz, ti, tj, diss;
   };
   SlotArrays slotM, slotF;  // mobile-mobile and mobile-fixed slots
