@@ -137,7 +137,9 @@ void DiskInspector::refresh() {
   // Contacts come from the engine's live state: not available for a timeline frame.
   if (m_pending && m_pending->wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
     try {
-      m_contacts = m_pending->get();
+      Answer a = m_pending->get();
+      m_contacts = std::move(a.contacts);
+      m_bedDisks = a.bedDisks;
     } catch (const std::exception&) {
       m_contacts.clear();
     }
@@ -148,8 +150,9 @@ void DiskInspector::refresh() {
   } else {
     if (!m_pending && m_contactsStep != f->step) {
       const int index = m_index;
-      m_pending = m_controller->call<std::vector<gran::DiskContact>>(
-          [index](gran::Simulation& s) { return gran::contactsOf(s, index); });
+      m_pending = m_controller->call<Answer>([index](gran::Simulation& s) {
+        return Answer{gran::contactsOf(s, index), s.bedDiskCount()};
+      });
       m_contactsStep = f->step;
     }
     t += QString("<br><b>%1 contact%2</b> (overlap \xce\xbe, normal force F_N, shear force F_t):")
@@ -158,10 +161,8 @@ void DiskInspector::refresh() {
     t += "<table cellspacing=2>";
     double fx = 0, fz = 0;
     for (const auto& c : m_contacts) {
-      t += QString("<tr><td>%1 %2</td><td>\xce\xbe = %3 m</td><td>F_N = %4 N</td><td>F_t = %5 N</td></tr>")
-               .arg(c.fixed ? "fixed" : "disk")
-               .arg(c.other)
-               .arg(num(c.overlap, 3), num(c.fn, 3), num(c.ft, 3));
+      t += QString("<tr><td>%1</td><td>\xce\xbe = %2 m</td><td>F_N = %3 N</td><td>F_t = %4 N</td></tr>")
+               .arg(partnerName(c, m_bedDisks, *f), num(c.overlap, 3), num(c.fn, 3), num(c.ft, 3));
       fx += c.fx;
       fz += c.fz;
     }
@@ -170,6 +171,17 @@ void DiskInspector::refresh() {
   }
   m_text->setText(t);
   m_view->update();
+}
+
+QString DiskInspector::partnerName(const gran::DiskContact& c, int bedDisks, const gran::Frame& f) {
+  if (c.wall) {  // a wall contact is `fixed` too (gran/core/inspect.hpp): test it first
+    const bool known = c.other >= 0 && std::size_t(c.other) < f.walls.size();
+    const QString side = known ? (f.walls[std::size_t(c.other)].normal > 0 ? " (floor)" : " (lid)") : QString();
+    return QString("wall %1%2").arg(c.other).arg(side);
+  }
+  if (!c.fixed) return QString("disk %1").arg(c.other);
+  if (c.other < bedDisks) return QString("bed disk %1").arg(c.other);
+  return QString("obstacle %1").arg(c.other - bedDisks);
 }
 
 void DiskInspector::paint(QPainter& p, const ViewTransform& t, QSizeF size, const gran::Frame& f) const {

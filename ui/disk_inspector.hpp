@@ -44,6 +44,9 @@ public:
   const std::vector<QPointF>& trace() const { return m_trace; }
   /// Contacts last received from the engine for the selected disk.
   const std::vector<gran::DiskContact>& contacts() const { return m_contacts; }
+  /// How the panel names a contact's partner: "disk 12", "bed disk 3", "obstacle 0" (the fixed disks after the
+  /// bed, numbered from 0), "wall 0 (floor)" or "wall 1 (lid)".
+  static QString partnerName(const gran::DiskContact& c, int bedDisks, const gran::Frame& f);
   /// Reads the frame shown and asks the engine for the contacts (also done by a 4 Hz timer).
   void refresh();
 
@@ -68,8 +71,14 @@ private:
   double m_unwrap = 0;  // multiples of L added to keep the trace continuous [m]
   std::uint64_t m_lastSerial = 0;
   std::int64_t m_lastStep = -1;
-  std::optional<std::future<std::vector<gran::DiskContact>>> m_pending;
+  /// What the engine answers: the contacts, and where the bed ends among the fixed disks (bed, then obstacles).
+  struct Answer {
+    std::vector<gran::DiskContact> contacts;
+    int bedDisks = 0;
+  };
+  std::optional<std::future<Answer>> m_pending;
   std::vector<gran::DiskContact> m_contacts;
+  int m_bedDisks = 0;
   std::int64_t m_contactsStep = -1;
 };
 

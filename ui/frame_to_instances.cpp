@@ -91,8 +91,7 @@ void frameToInstances(const gran::Frame& f, const ViewStyle& s, Instances& out) 
 std::vector<DiskInstance> bedToInstances(const gran::Frame& f) {
   const std::size_t n = std::min({f.bedX.size(), f.bedZ.size(), f.bedR.size()});
   std::vector<DiskInstance> out(n);
-  for (std::size_t i = 0; i < n; ++i)
-    out[i] = {f.bedX[i], f.bedZ[i], f.bedR[i], 0.f, 0.f, 0.12f, kBedFill, rgba(0x4a, 0x3c, 0x2e)};
+  for (std::size_t i = 0; i < n; ++i) out[i] = {f.bedX[i], f.bedZ[i], f.bedR[i], 0.f, 0.f, 0.12f, kBedFill, kBedLine};
   return out;
 }
 

@@ -68,6 +68,7 @@ std::uint32_t stickColor(std::uint32_t fill);
 constexpr std::uint32_t kPlainFill = rgba(0xf2, 0xf2, 0xf2);
 constexpr std::uint32_t kClusterFill = rgba(0x26, 0x26, 0x26);
 constexpr std::uint32_t kBedFill = rgba(0x9c, 0x86, 0x6e);
+constexpr std::uint32_t kBedLine = rgba(0x4a, 0x3c, 0x2e);  ///< the bed's outline; walls are drawn in the same two
 /// The dark theme's plain style: slate free disks, bright cluster members (the paper's contrast, inverted).
 constexpr std::uint32_t kDarkPlainFill = rgba(0x4a, 0x52, 0x5c);
 constexpr std::uint32_t kDarkClusterFill = rgba(0xe8, 0xe8, 0xe8);

@@ -22,6 +22,9 @@ QRectF sceneBounds(const gran::Frame& f) {
   for (std::size_t i = 0; i < f.bedZ.size() && i < f.bedR.size(); ++i)
     take(f.bedZ[i] - f.bedR[i], f.bedZ[i] + f.bedR[i]);
   for (std::size_t i = 0; i < f.z.size() && i < f.r.size(); ++i) take(f.z[i] - f.r[i], f.z[i] + f.r[i]);
+  // A wall and a little of its band (a lid far above the pile is part of the experiment: it is shown).
+  for (const gran::WallParams& w : f.walls)
+    take(std::min(w.z, w.z - w.normal * f.radius), std::max(w.z, w.z - w.normal * f.radius));
   const double L = f.length > 0 ? f.length : 1.0;
   if (!any) return {0, -0.5 * L, L, L};
   return QRectF(0, z0, L, std::max(z1 - z0, 1e-9));
@@ -48,6 +51,42 @@ void paintDisks(QPainter& p, QSizeF size, const ViewTransform& t, const std::vec
           QPen(toQColor(stickColor(d.fill)), std::max(0.6, (0.14 + 0.2 * d.outline) * r), Qt::SolidLine, Qt::RoundCap));
       p.drawLine(c, e);
     }
+  }
+  p.restore();
+}
+
+std::vector<WallShape> wallShapes(QSizeF size, const ViewTransform& t, const gran::Frame& f, const SceneOptions& o) {
+  std::vector<WallShape> out;
+  if (f.walls.empty() || !(t.scale > 0)) return out;
+  // Far enough along x to cross the whole view at any tilt and pan: the view's diagonal, in metres.
+  const double reach = (size.width() + size.height()) / t.scale;
+  const QPointF mid = t.toWorld(QPointF(size.width() / 2, size.height() / 2), size);
+  const double x0 = mid.x() - reach, x1 = mid.x() + reach;
+  const double thick = std::max(0.5 * f.radius, 6.0 * o.uiScale / t.scale);  // [m]
+  for (const gran::WallParams& w : f.walls) {
+    const double solid = w.z - w.normal * thick;  // the band lies on the side the flow is not on
+    WallShape s;
+    s.surface = QLineF(t.toScreen(x0, w.z, size), t.toScreen(x1, w.z, size));
+    s.band << t.toScreen(x0, w.z, size) << t.toScreen(x1, w.z, size) << t.toScreen(x1, solid, size)
+           << t.toScreen(x0, solid, size);
+    out.push_back(s);
+  }
+  return out;
+}
+
+void paintWalls(QPainter& p, QSizeF size, const ViewTransform& t, const gran::Frame& f, const SceneOptions& o) {
+  const auto shapes = wallShapes(size, t, f, o);
+  if (shapes.empty()) return;
+  p.save();
+  p.setRenderHint(QPainter::Antialiasing);
+  for (const WallShape& s : shapes) {
+    p.setPen(Qt::NoPen);
+    p.setBrush(toQColor(kBedFill));
+    p.drawPolygon(s.band);
+    p.setBrush(QBrush(toQColor(kBedLine), Qt::BDiagPattern));  // the drawing convention for a fixed surface
+    p.drawPolygon(s.band);
+    p.setPen(QPen(toQColor(kBedLine), std::max(1.5, 2.0 * o.uiScale)));
+    p.drawLine(s.surface);
   }
   p.restore();
 }
@@ -229,6 +268,7 @@ void paintScene(QPainter& p, QSizeF size, const ViewTransform& t, const Instance
   }
   paintDisks(p, size, t, bed, 0, 1.0);
   paintDisks(p, size, t, inst.disks, 0, 1.0);
+  paintWalls(p, size, t, f, o);
   if (o.seams) paintSeams(p, size, t, f, o);
   paintOverlays(p, size, t, inst, f, o);
 }

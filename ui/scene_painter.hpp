@@ -5,10 +5,14 @@
 #pragma once
 
 #include <QColor>
+#include <QLineF>
 #include <QPainter>
+#include <QPolygonF>
 #include <QRectF>
 #include <QSizeF>
 #include <QStringList>
+
+#include <vector>
 
 #include "frame_to_instances.hpp"
 #include "view_transform.hpp"
@@ -32,12 +36,22 @@ void paintPlate(QPainter& p, const QRectF& r, const SceneOptions& o);
 /// Opacity of the ghost copies of the neighbouring periods.
 constexpr double kGhostAlpha = 0.28;
 
-/// World rectangle to fit: one period [0, L] in x, bed bottom to the highest disk in z [m].
+/// World rectangle to fit: one period [0, L] in x, bed bottom to the highest disk in z [m], walls included.
 QRectF sceneBounds(const gran::Frame& f);
 
 /// Disks shifted by offsetX [m] (ghost periods), with an opacity.
 void paintDisks(QPainter& p, QSizeF size, const ViewTransform& t, const std::vector<DiskInstance>& disks,
                 double offsetX, double opacity);
+/// A flat wall (scenario version 2) on screen: its surface line across the whole view and a band on its solid
+/// side (below a floor, above a lid), 0.5 R thick but at least 6 px, so a wall reads as solid ground as the bed
+/// does. Walls are infinite lines: they run through the ghost periods too.
+struct WallShape {
+  QLineF surface;  ///< screen [px]
+  QPolygonF band;  ///< screen [px]
+};
+std::vector<WallShape> wallShapes(QSizeF size, const ViewTransform& t, const gran::Frame& f, const SceneOptions& o);
+/// Draws the walls: the band in the bed's colour, hatched, and the surface line in the bed's outline colour.
+void paintWalls(QPainter& p, QSizeF size, const ViewTransform& t, const gran::Frame& f, const SceneOptions& o);
 /// Seam lines at x = 0 and x = L.
 void paintSeams(QPainter& p, QSizeF size, const ViewTransform& t, const gran::Frame& f, const SceneOptions& o);
 /// "1000 m", "0.05 m": the scale bar's and the legend's lengths.
@@ -48,7 +62,7 @@ QStringList legendItems(const gran::Frame& f, const SceneOptions& o);
 /// on a translucent plate of the background colour.
 void paintOverlays(QPainter& p, QSizeF size, const ViewTransform& t, const Instances& inst, const gran::Frame& f,
                    const SceneOptions& o);
-/// Everything: background, ghosts, bed, disks, seams, overlays.
+/// Everything: background, ghosts, bed, disks, walls, seams, overlays.
 void paintScene(QPainter& p, QSizeF size, const ViewTransform& t, const Instances& inst,
                 const std::vector<DiskInstance>& bed, const gran::Frame& f, const SceneOptions& o);
 

@@ -102,6 +102,23 @@ std::string snapshotSvg(const gran::Frame& f, const ViewStyle& style, const View
       << "\"/>\n";
   }
   s << "</g>\n";
+  const auto walls = wallShapes(sz, t, f, o);
+  if (!walls.empty()) {
+    // As paintWalls draws them: a hatched band on the solid side and the surface line.
+    s << "<defs><pattern id=\"wall-hatch\" width=\"6\" height=\"6\" patternUnits=\"userSpaceOnUse\">"
+      << "<path d=\"M0,6 L6,0\" stroke=\"" << hex(kBedLine) << "\" stroke-width=\"1\"/></pattern></defs>\n"
+      << "<g id=\"walls\">\n";
+    for (const WallShape& w : walls) {
+      std::string pts;
+      for (const QPointF& q : w.band) pts += f3(q.x()) + "," + f3(q.y()) + " ";
+      s << "<polygon class=\"wall\" points=\"" << pts << "\" fill=\"" << hex(kBedFill) << "\"/>\n"
+        << "<polygon points=\"" << pts << "\" fill=\"url(#wall-hatch)\"/>\n"
+        << "<line x1=\"" << f3(w.surface.x1()) << "\" y1=\"" << f3(w.surface.y1()) << "\" x2=\"" << f3(w.surface.x2())
+        << "\" y2=\"" << f3(w.surface.y2()) << "\" stroke=\"" << hex(kBedLine) << "\" stroke-width=\""
+        << f3(std::max(1.5, 2.0 * o.uiScale)) << "\"/>\n";
+    }
+    s << "</g>\n";
+  }
   if (o.seams) {
     const QRectF b = sceneBounds(f);
     const double pad = 0.15 * b.height();

@@ -31,7 +31,7 @@ Timeline::Timeline(Limits limits) : m_limits(limits) {}
 std::size_t Timeline::bytesOf(const gran::Frame& f) {
   std::size_t b = sizeof(gran::Frame);
   for (const auto* v : {&f.x, &f.z, &f.vx, &f.vz, &f.omega, &f.phi, &f.r, &f.bedX, &f.bedZ, &f.bedR}) b += vecBytes(*v);
-  b += vecBytes(f.clusterId) + f.status.capacity();
+  b += vecBytes(f.clusterId) + vecBytes(f.walls) + f.status.capacity();
   for (const auto* v :
        {&f.profile.h, &f.profile.density, &f.profile.vx, &f.profile.cluster, &f.profile.temperature, &f.profile.count})
     b += vecBytes(*v);

@@ -352,6 +352,9 @@ void ViewportWidget::paintGL() {
     {
       QPainter op(&m_overlay);
       op.setRenderHint(QPainter::Antialiasing);
+      // Flat walls (scenario version 2) are drawn here, with the same code as the exports (paintScene): they
+      // change only with the view, and a wall's band lies where no disk is.
+      paintWalls(op, sz, t, *m_frame, m_options);
       paintOverlays(op, sz, t, m_instances, *m_frame, m_options);
     }
     m_overlayBands = opaqueRowBands(m_overlay);

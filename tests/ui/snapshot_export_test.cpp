@@ -79,6 +79,47 @@ private slots:
     QVERIFY(svg.find("<desc>program: chute") != std::string::npos);
   }
 
+  void wallsAreDrawnInPngAndSvg() {
+    // A box of two flat walls (scenario version 2) and one disk resting on the floor, no bed: the floor's band
+    // lies below z = 0, the lid's above z = 200 m, both in the bed's colour (hatched), across the whole width.
+    gran::Frame f;
+    f.length = 400;
+    f.radius = 20;
+    f.x = {200};
+    f.z = {20};
+    f.vx = f.vz = f.omega = f.phi = {0};
+    f.r = {20};
+    f.clusterId = {-1};
+    f.walls = {{0, 1}, {200, -1}};
+    const QSize out(800, 500);
+    const auto view = ViewTransform::fit(sceneBounds(f), QSizeF(out), 0.0);
+    QVERIFY(sceneBounds(f).top() <= -20 && sceneBounds(f).bottom() >= 220);  // both bands are in the picture
+    SceneOptions o;
+    o.scaleBar = o.colorBar = false;
+    const QImage img = renderSnapshot(f, ViewStyle{}, view, out, o);
+    auto brownish = [&](double x, double z) {
+      const QPointF p = view.toScreen(x, z, QSizeF(out));
+      const QColor c = img.pixelColor(p.toPoint());
+      const QColor fill = toQColor(kBedFill), line = toQColor(kBedLine);
+      auto near = [&](const QColor& a) {
+        return std::abs(c.red() - a.red()) + std::abs(c.green() - a.green()) + std::abs(c.blue() - a.blue()) < 60;
+      };
+      return near(fill) || near(line);
+    };
+    int floor = 0, lid = 0, open = 0;
+    for (int k = 0; k < 40; ++k) {
+      const double x = 10.0 + k * 9.5;  // along the whole period, under and beside the disk
+      floor += brownish(x, -5);
+      lid += brownish(x, 205);
+      open += brownish(x, 100);
+    }
+    QVERIFY2(floor >= 36 && lid >= 36, qPrintable(QString("floor %1, lid %2 of 40").arg(floor).arg(lid)));
+    QCOMPARE(open, 0);  // between the walls: the background
+    const std::string svg = snapshotSvg(f, ViewStyle{}, view, out, o, {});
+    QCOMPARE(countOf(svg, "<polygon class=\"wall\""), 2);
+    QVERIFY(svg.find("<g id=\"walls\">") != std::string::npos);
+  }
+
   void csvIsTheEnginesFormat() {
     SimController c;
     const Capture cap = runAndCapture(c, 2000);

@@ -43,6 +43,7 @@ void fillFrame(const Simulation& sim, Frame& f, const Frame* reuse) {
       f.bedR[k] = static_cast<float>(fixed[k].radius);
     }
   }
+  f.walls = sim.params().walls;  // a few values; walls never change during a run
   if (reuse) {
     f.energies = reuse->energies;
     f.stability = reuse->stability;

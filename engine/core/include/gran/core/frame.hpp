@@ -27,6 +27,7 @@ struct Frame {
   std::vector<std::int32_t> clusterId;             ///< -1 = not in a cluster
   std::vector<float> bedX, bedZ, bedR;             ///< fixed disks [m]
   std::int64_t bedVersion = 0;
+  std::vector<WallParams> walls;  ///< flat walls (scenario version 2): z [m] and which side the flow is on
   Energies energies;
   Stability stability;
   int clusterCount = 0, largestCluster = 0;
