@@ -436,6 +436,7 @@ void ControlPanel::showApplied(const gran::SimParams& p, const QString& what) {
   m_base.allowUnstableDt = p.allowUnstableDt;
   m_base.profile = p.profile;
   m_base.scheme = p.scheme;
+  m_base.obstacles = p.obstacles;  // Shift+click: Apply & reset keeps the obstacles (they are scenario)
   showDtRatio();
 }
 

@@ -125,6 +125,8 @@ const std::vector<Lesson>& lessons() {
 gran::SimParams lessonParams(const Lesson& l) {
   gran::SimParams p = gran::preset(l.preset.toStdString());
   if (l.adjust) l.adjust(p);
+  // Obstacles are scenario (params.obstacles): the run is built with them, and Reset keeps them.
+  for (const Obstacle& o : l.obstacles) p.obstacles.push_back({o.x * p.radius, o.z * p.radius, o.r * p.radius});
   return p;
 }
 

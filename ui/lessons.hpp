@@ -21,7 +21,7 @@ class QTextBrowser;
 
 namespace ui {
 
-/// A fixed disk a lesson places after its run is built (Simulation::addFixedDisk), in units of the run's R.
+/// A fixed obstacle of a lesson (the scenario's `obstacles`, lessonParams), in units of the run's R.
 struct Obstacle {
   double x, z, r;
 };
@@ -35,12 +35,12 @@ struct Lesson {
   ColorMode color = ColorMode::Speed;
   double realTime = 1.0;                 ///< speed: multiple of real time (<= 0: as fast as possible)
   bool paused = true;                    ///< start paused (the caption says to press Space)
-  std::vector<Obstacle> obstacles = {};  ///< placed once the run is built (the pillars lesson)
+  std::vector<Obstacle> obstacles = {};  ///< fixed obstacles of its scenario (the pillars lesson)
 };
 
 /// The lessons, in teaching order (the first is the first demo).
 const std::vector<Lesson>& lessons();
-/// The lesson's parameters (its preset with `adjust` applied). Throws on an unknown preset.
+/// The lesson's parameters (its preset with `adjust` applied and its obstacles). Throws on an unknown preset.
 gran::SimParams lessonParams(const Lesson& l);
 
 /// The caption bar above the view: the current lesson's caption and a Hide button.

@@ -202,11 +202,6 @@ void MainWindow::startLesson(int index) {
     setScenarioName(l.preset);
     m_controller->start(p, l.preset.toStdString(), !l.paused);
     m_controls->setLoaded(p, "the lesson's preset " + l.preset);
-    if (!l.obstacles.empty())  // after the new run is built (commands apply in order)
-      m_controller->call<int>([obstacles = l.obstacles, R = p.radius](gran::Simulation& s) {
-        for (const Obstacle& o : obstacles) s.addFixedDisk(o.x * R, o.z * R, o.r * R);
-        return 0;
-      });
   } catch (const std::exception& e) {
     reportOpen("Lesson", QString::fromStdString(e.what()));
     return;

@@ -278,6 +278,8 @@ void SimController::Worker::apply(cmd::Restore& c) {
   configureProfile();
   profile.observe(*sim);
   owner.m_timeline->rewound(*sim);  // drops the history after this step: it branches here
+  // Reset builds the scenario with this moment's obstacles.
+  baseParams.obstacles = sim->params().obstacles;
   anchor();
   lastFrame = lastSide = {};
   setRunning(c.run);
@@ -324,6 +326,8 @@ void SimController::Worker::apply(cmd::ToggleObstacle& c) {
     sim->addFixedDisk(c.x, c.z, c.r);
     liveChanged("obstacle placed");
   }
+  // Obstacles are scenario (params().obstacles): Reset rebuilds the scenario with the ones the run has now.
+  baseParams.obstacles = sim->params().obstacles;
 }
 
 // --- stepping ---

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "gran/core/scenario.hpp"
 #include "gran/core/simulation.hpp"
 #include "gran/io/presets.hpp"
 #include "test_helpers.hpp"
@@ -161,6 +162,87 @@ TEST(Interaction, ALiveBedChangeOnASettledBouncyPileAddsNoElasticEnergy) {
     ASSERT_TRUE(sim.step(20000).ok) << r0;
     EXPECT_LT(sim.energies().translational, 10.0) << r0;  // 180 J and 2060 J with the fixed allowance
   }
+}
+
+}  // namespace
+
+namespace {
+
+// Obstacles are part of the scenario (issue 13: the GUI's Shift+click obstacles were lost by Save scenario and
+// Reset): addFixedDisk and removeFixedDiskAt keep params().obstacles, the scenario file (version 2) carries
+// them, and a run built from it has the same fixed disks, with the lattice lifted clear of them.
+TEST(Interaction, ObstaclesArePartOfTheScenarioAndARunBuiltFromItHasThem) {
+  SimParams p;  // the paper's chute: a rough bed, the lattice
+  p.n = 40;
+  Simulation sim(p);
+  const int bed = sim.bedDiskCount();
+  const DiskState d = sim.disk(0);
+  sim.addFixedDisk(d.x + sim.length(), d.z, p.radius);  // one period to the right: wrapped into the chute
+  ASSERT_EQ(sim.params().obstacles.size(), 1u);
+  const FixedDisk placed = sim.fixedDisks().back();
+  EXPECT_EQ(sim.params().obstacles[0].x, placed.x);
+  EXPECT_EQ(sim.params().obstacles[0].z, placed.z);
+  EXPECT_EQ(sim.params().obstacles[0].radius, placed.radius);
+  EXPECT_NEAR(placed.x, d.x, 1e-9 * sim.length());
+  EXPECT_EQ(sim.params().scenarioVersion(), 2);
+
+  // Written and read back: the same obstacle; a run built from it has the same fixed disks (bed and obstacle)
+  // and the lattice disk under it lifted clear (no contact, no elastic energy), as on the live placement.
+  const std::string text = scenarioToJson(sim.params());
+  EXPECT_NE(text.find("\"obstacles\""), std::string::npos);
+  const SimParams q = parseScenario(text);
+  ASSERT_EQ(q.obstacles.size(), 1u);
+  EXPECT_EQ(q.obstacles[0].x, placed.x);
+  Simulation again(q);
+  ASSERT_EQ(again.fixedDisks().size(), sim.fixedDisks().size());
+  EXPECT_EQ(again.bedDiskCount(), bed);
+  EXPECT_EQ(again.fixedDisks().back().x, placed.x);
+  EXPECT_EQ(again.fixedDisks().back().z, placed.z);
+  EXPECT_EQ(again.fixedDisks().back().radius, placed.radius);
+  EXPECT_GT(again.disk(0).z, d.z + p.radius);  // lifted over the obstacle
+  EXPECT_LT(again.energies().elastic, 1e-9);
+  EXPECT_TRUE(again.step(2000).ok);
+  EXPECT_LT(again.maxOverlapRatio(), 0.05);
+
+  // A checkpoint keeps it in its parameters too; removing the obstacle removes its entry (version 1 again).
+  const Simulation copy = Simulation::deserialize(again.serialize());
+  ASSERT_EQ(copy.params().obstacles.size(), 1u);
+  EXPECT_EQ(copy.params().obstacles[0].z, placed.z);
+  EXPECT_TRUE(sim.removeFixedDiskAt(placed.x, placed.z));
+  EXPECT_TRUE(sim.params().obstacles.empty());
+  EXPECT_EQ(sim.params().scenarioVersion(), 1);
+  EXPECT_EQ(scenarioToJson(sim.params()).find("obstacles"), std::string::npos);
+}
+
+TEST(Interaction, ScenarioObstaclesAreValidatedAndLiftExplicitParticles) {
+  // An explicit disk at (100, 50) and an obstacle on it: the disk is lifted until it only touches the obstacle
+  // (the scenario's deepest contact before it was 0: the disk alone), radius 0 means R.
+  SimParams p = test::isolated(5.0, 1000.0);
+  p.particles = {disk(100, 50)};
+  p.obstacles = {{100.5, 49, 0}};
+  const Simulation sim(p);
+  ASSERT_EQ(sim.fixedDisks().size(), 1u);
+  EXPECT_EQ(sim.fixedDisks()[0].radius, 5.0);
+  const DiskState d = sim.disk(0);
+  EXPECT_NEAR(std::hypot(d.x - 100.5, d.z - 49), 10.0, 1e-9);  // touching: r + r
+  EXPECT_EQ(d.x, 100.0);                                       // lifted, never moved sideways
+
+  // Bad obstacles are refused with the field named; a version-1 file may not have them.
+  auto message = [](const std::string& json) {
+    try {
+      parseScenario(json);
+    } catch (const ValidationError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(message(R"({"version": 2, "obstacles": [{"x": 1, "z": 2, "radius": 1e6}]})").find("obstacles[0].radius"),
+            std::string::npos);
+  EXPECT_NE(message(R"({"version": 2, "obstacles": [{"x": 1}]})").find("obstacles[0]"), std::string::npos);
+  EXPECT_NE(message(R"({"version": 2, "obstacles": [{"x": 1, "z": 2, "r": 1}]})").find("obstacles[0].r"),
+            std::string::npos);
+  EXPECT_NE(message(R"({"version": 1, "obstacles": [{"x": 1, "z": 2}]})").find("\"version\": 2"), std::string::npos);
+  EXPECT_EQ(message(R"({"obstacles": [{"x": 1, "z": 2}]})"), "accepted");  // no version: read as the newest
 }
 
 }  // namespace

@@ -28,6 +28,7 @@ gran_ui_test(regime_map_test NEEDS_GL)
 gran_ui_test(export_faults_test NEEDS_GL)
 gran_ui_test(form_test NEEDS_GL)
 gran_ui_test(mouse_test NEEDS_GL)
+gran_ui_test(walls_test NEEDS_GL)
 
 # The real binary's scripted mode (needs a display, like main_window_test): run, save the window, exit 0.
 add_test(NAME gui_screenshot_smoke

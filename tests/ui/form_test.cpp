@@ -21,6 +21,7 @@
 #include "sim_controller.hpp"
 #include "theme.hpp"
 #include "user_guide.hpp"
+#include "window_fixture.hpp"
 
 using namespace ui;
 
@@ -58,19 +59,10 @@ class FormTest : public QObject {
   Q_OBJECT
   std::unique_ptr<MainWindow> w;
 
-  void open(const QString& preset) {
-    AppOptions o;
-    o.preset = preset;
-    o.paused = true;
-    w = std::make_unique<MainWindow>(o);
-    w->resize(1400, 900);
-    w->show();
-    QVERIFY(QTest::qWaitForWindowExposed(w.get()));
-    w->activateWindow();
-    QTRY_VERIFY_WITH_TIMEOUT(w->controller()->latestFrame() && w->controller()->side(), 20000);
-  }
+  void open(const QString& preset) { test::openWindow(w, test::pausedPreset(preset), QSize(1400, 900)); }
 
 private slots:
+  void initTestCase() { test::isolateSettings("form_test"); }
   void cleanup() { w.reset(); }
 
   void revertToPresetRestoresTheLoadedValues() {

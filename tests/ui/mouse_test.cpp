@@ -2,19 +2,26 @@
 // The mouse on the chute view, as a person uses it (issue 13, "Click a disk"; needs a display: the GL view):
 // dragging a disk pulls it on a spring to the pointer and releasing lets it fall; a drag from empty space still
 // pans; a click still selects; Shift+click places an obstacle and Shift+click on it removes it; the pillars
-// lesson places its pillars and they hold the flow back.
+// lesson places its pillars and they hold the flow back; a placed obstacle is part of the scenario (Reset, Apply &
+// reset, Save scenario and opening the file keep it).
 #include <QDockWidget>
+#include <QPushButton>
 #include <QSignalSpy>
+#include <QTemporaryDir>
 #include <QTest>
 #include <QWindow>
 
 #include <cmath>
 
+#include "control_panel.hpp"
 #include "disk_inspector.hpp"
+#include "exporter.hpp"
+#include "gran/core/scenario.hpp"
 #include "lessons.hpp"
 #include "main_window.hpp"
 #include "sim_controller.hpp"
 #include "viewport_widget.hpp"
+#include "window_fixture.hpp"
 
 using namespace ui;
 
@@ -43,33 +50,51 @@ int fixedCount(SimController* c) {
   return c->call<int>([](gran::Simulation& s) { return int(s.fixedDisks().size()); }).get();
 }
 
+gran::FixedDisk lastFixed(SimController* c) {
+  return c->call<gran::FixedDisk>([](gran::Simulation& s) { return s.fixedDisks().back(); }).get();
+}
+
+bool sameDisk(const gran::FixedDisk& a, const gran::FixedDisk& b) {
+  return a.x == b.x && a.z == b.z && a.radius == b.radius;
+}
+
+QPushButton* button(QWidget& root, const QString& text) {
+  for (QPushButton* b : root.findChildren<QPushButton*>()) {
+    QString t = b->text();  // "&&" is a literal "&", a single "&" marks the mnemonic
+    t.replace("&&", QChar(1)).remove('&').replace(QChar(1), "&");
+    if (t == text) return b;
+  }
+  return nullptr;
+}
+
 }  // namespace
 
 class MouseTest : public QObject {
   Q_OBJECT
   std::unique_ptr<MainWindow> w;
 
-  void open(const QString& preset) {
-    AppOptions o;
-    o.preset = preset;
-    o.paused = true;
-    w = std::make_unique<MainWindow>(o);
-    w->resize(1280, 720);
-    w->show();
-    QVERIFY(QTest::qWaitForWindowExposed(w.get()));
-    QTRY_VERIFY_WITH_TIMEOUT(w->viewport()->shownFrame() && w->controller()->side(), 20000);
+  void open(const QString& preset) { test::openWindow(w, test::pausedPreset(preset), QSize(1280, 720)); }
+  /// The smoke preset (60 disks of R = 20 m in a lattice above the bed, about to fall), the view fitted and then
+  /// zoomed in and out: a zoom ends the view's following of the pile, so world points stay where they are on
+  /// screen.
+  ViewportWidget* openStillView() {
+    open("smoke");
+    if (QTest::currentTestFailed()) return nullptr;
+    ViewportWidget* v = w->viewport();
+    v->fitToView();
+    v->zoomIn();
+    v->zoomOut();
+    QTest::qWait(200);
+    return v;
   }
 
 private slots:
+  void initTestCase() { test::isolateSettings("mouse_test"); }
   void cleanup() { w.reset(); }
 
   void draggingADiskPullsItToThePointer() {
-    open("smoke");  // 60 disks of R = 20 m in a lattice above the bed, about to fall
-    ViewportWidget* v = w->viewport();
-    v->fitToView();
-    v->zoomIn();  // a zoom ends the view's following of the pile: world points stay where they are on screen
-    v->zoomOut();
-    QTest::qWait(200);
+    ViewportWidget* v = openStillView();
+    QVERIFY(v);
     const auto f = v->shownFrame();
     // The top disk of the lattice, and a point 30 px above it on screen (about 5 R).
     std::size_t top = 0;
@@ -102,12 +127,8 @@ private slots:
   }
 
   void aDragFromEmptySpacePansAndAClickSelects() {
-    open("smoke");
-    ViewportWidget* v = w->viewport();
-    v->fitToView();
-    v->zoomIn();  // a zoom ends the view's following of the pile: world points stay where they are on screen
-    v->zoomOut();
-    QTest::qWait(200);
+    ViewportWidget* v = openStillView();
+    QVERIFY(v);
     QWindow* gl = v->surfaceWindow();
     const QPoint e = emptyPoint(v);
     QVERIFY(e.x() >= 0);
@@ -126,12 +147,8 @@ private slots:
   }
 
   void shiftClickPlacesAndRemovesAnObstacle() {
-    open("smoke");
-    ViewportWidget* v = w->viewport();
-    v->fitToView();
-    v->zoomIn();  // a zoom ends the view's following of the pile: world points stay where they are on screen
-    v->zoomOut();
-    QTest::qWait(200);
+    ViewportWidget* v = openStillView();
+    QVERIFY(v);
     QWindow* gl = v->surfaceWindow();
     const int bed = fixedCount(w->controller());
     const QPoint e = emptyPoint(v);
@@ -159,6 +176,53 @@ private slots:
     QTest::mouseClick(gl, Qt::LeftButton, Qt::ShiftModifier, e);
     QTRY_COMPARE(fixedCount(w->controller()), bed);
     QTRY_COMPARE(applied.last().at(1).toString(), QString("obstacle removed"));
+  }
+
+  void aPlacedObstacleIsPartOfTheScenario() {
+    // Issue 13: obstacles were state only, so Reset dropped them and Save scenario lost them.
+    ViewportWidget* v = openStillView();
+    QVERIFY(v);
+    SimController* c = w->controller();
+    const int bed = fixedCount(c);
+    const QPoint e = emptyPoint(v);
+    QVERIFY(e.x() >= 0);
+    QTest::mouseClick(v->surfaceWindow(), Qt::LeftButton, Qt::ShiftModifier, e);
+    QTRY_COMPARE(fixedCount(c), bed + 1);
+    const gran::FixedDisk placed = lastFixed(c);
+    runSteps(c, 400);
+    QSignalSpy replaced(c, &SimController::simulationReplaced);
+    // Reset (Ctrl+R, as a person restarts): the new run has it, at the same place.
+    QTest::keyClick(w.get(), Qt::Key_R, Qt::ControlModifier);
+    QTRY_COMPARE(replaced.count(), 1);
+    QTRY_COMPARE(c->latestFrame()->step, std::int64_t(0));
+    QCOMPARE(fixedCount(c), bed + 1);
+    QVERIFY(sameDisk(lastFixed(c), placed));
+    // Apply & reset (the form's new run) keeps it too.
+    QPushButton* applyReset = button(*w->controls(), "Apply & reset");
+    QVERIFY(applyReset);
+    applyReset->click();
+    QTRY_COMPARE(replaced.count(), 2);
+    QCOMPARE(fixedCount(c), bed + 1);
+    // File > Save scenario writes it (scenario version 2, "obstacles"); opening the file builds it again.
+    QTemporaryDir dir;
+    const QString path = dir.filePath("with-obstacle.json");
+    QCOMPARE(w->exporter().saveScenario(path), QString());
+    const gran::SimParams saved = gran::loadScenario(path.toStdString());
+    QCOMPARE(saved.obstacles.size(), std::size_t(1));
+    QCOMPARE(saved.obstacles[0].x, placed.x);
+    QCOMPARE(saved.obstacles[0].z, placed.z);
+    QCOMPARE(w->openScenario(path), QString());
+    QTRY_COMPARE(replaced.count(), 3);
+    QCOMPARE(fixedCount(c), bed + 1);
+    QVERIFY(sameDisk(lastFixed(c), placed));
+    QTRY_VERIFY(v->shownFrame()->bedX.size() == std::size_t(bed + 1));  // and drawn
+    // Removed again (Shift+click on it), Reset starts without it.
+    QTest::mouseClick(v->surfaceWindow(), Qt::LeftButton, Qt::ShiftModifier,
+                      v->transform().toScreen(placed.x, placed.z, v->size()).toPoint());
+    QTRY_COMPARE(fixedCount(c), bed);
+    QTest::keyClick(w.get(), Qt::Key_R, Qt::ControlModifier);
+    QTRY_COMPARE(replaced.count(), 4);
+    QCOMPARE(fixedCount(c), bed);
   }
 
   void thePillarsLessonHoldsTheFlowBack() {

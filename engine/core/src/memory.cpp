@@ -41,7 +41,7 @@ MemoryEstimate estimateMemory(const SimParams& p) {
   double userFixed = 0;
   for (const auto& q : p.particles) (q.fixed ? userFixed : e.mobile) += 1;
   if (p.particles.empty()) e.mobile = p.n;
-  e.fixed = userFixed;
+  e.fixed = userFixed + static_cast<double>(p.obstacles.size());
   if (p.bed.enabled) {
     // The smallest gap of any bed is 2 R_S (physics.md §1.2), so L0 / (2 R_S) + 2 bounds the disk count.
     double lo, hi;

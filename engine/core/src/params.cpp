@@ -30,7 +30,7 @@ double SimParams::requestedLength() const {
 }
 
 int SimParams::scenarioVersion() const {
-  if (!walls.empty()) return 2;
+  if (!walls.empty() || !obstacles.empty()) return 2;
   for (const auto& q : particles)
     if (q.hasBody()) return 2;
   return 1;
@@ -113,6 +113,14 @@ void SimParams::validate() const {
       fail(f + ".normal", walls[k].normal, "+1 (flow above the wall) or -1 (flow below it)");
   }
   if (walls.size() > 64) fail("walls (count)", static_cast<double>(walls.size()), "[0, 64]");
+  for (std::size_t k = 0; k < obstacles.size(); ++k) {
+    const std::string f = "obstacles[" + std::to_string(k) + "]";
+    checkRange((f + ".x").c_str(), obstacles[k].x, -1e12, 1e12);
+    checkRange((f + ".z").c_str(), obstacles[k].z, -1e12, 1e12);
+    // 0 means R; the range of Simulation::addFixedDisk (the GUI's obstacles).
+    if (obstacles[k].radius != 0) checkRange((f + ".radius").c_str(), obstacles[k].radius, 0.01 * radius, 100 * radius);
+  }
+  if (obstacles.size() > 100000) fail("obstacles (count)", static_cast<double>(obstacles.size()), "[0, 100000]");
   if (!particles.empty()) {
     bool anyMobile = false;
     for (const auto& q : particles) anyMobile |= !q.fixed;

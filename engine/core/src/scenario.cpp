@@ -209,7 +209,8 @@ SimParams parseScenario(const std::string& text, const SimParams& base) {
        [](const json& v, const std::string& k) {
          if (!v.is_string() || v.get<std::string>() != "chute-scenario") bad(k, "expected \"chute-scenario\"");
        }},
-      // Version 2 added walls and the particles' mass, inertia and fixed_rotation; version 1 reads as before.
+      // Version 2 added walls, obstacles and the particles' mass, inertia and fixed_rotation; version 1 reads as
+      // before.
       {"version",
        [&](const json& v, const std::string& k) { declaredVersion = static_cast<int>(integer(v, k, 1, 2)); }},
       {"name",
@@ -301,11 +302,24 @@ SimParams parseScenario(const std::string& text, const SimParams& base) {
       p.walls.push_back(w);
     }
   };
+  top["obstacles"] = [&](const json& v, const std::string& k) {
+    if (v2Key.empty()) v2Key = k;
+    if (!v.is_array()) bad(k, std::string("expected an array of obstacles, got ") + typeName(v));
+    p.obstacles.clear();
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      ObstacleParams o;
+      const std::string key = k + "[" + std::to_string(i) + "]";
+      Handlers h = {{"x", num(o.x)}, {"z", num(o.z)}, {"radius", num(o.radius)}};
+      object(v[i], key, h);
+      if (!v[i].contains("x") || !v[i].contains("z")) bad(key, "needs at least \"x\" and \"z\"");
+      p.obstacles.push_back(o);
+    }
+  };
   object(root, "", top);
   if (declaredVersion == 1 && !v2Key.empty())
     bad(v2Key,
-        "needs \"version\": 2 (version 1 scenarios have no walls and no per-particle mass, inertia or "
-        "fixed_rotation)");
+        "needs \"version\": 2 (version 1 scenarios have no walls, no obstacles and no per-particle mass, inertia "
+        "or fixed_rotation)");
   // contact.restitution is an alternative input to contact.gamma_n (issue 16): one of the two, not both.
   if (root.contains("contact") && root["contact"].is_object()) {
     const json& c = root["contact"];
@@ -384,6 +398,10 @@ std::string scenarioToJson(const SimParams& p, int indent) {
   if (!p.walls.empty()) {
     j["walls"] = json::array();
     for (const auto& w : p.walls) j["walls"].push_back({{"z", w.z}, {"normal", w.normal}});
+  }
+  if (!p.obstacles.empty()) {
+    j["obstacles"] = json::array();
+    for (const auto& o : p.obstacles) j["obstacles"].push_back({{"x", o.x}, {"z", o.z}, {"radius", o.radius}});
   }
   // Both forms of the normal damping, whichever was the input (gran/core/restitution.hpp).
   j["derived"] = {

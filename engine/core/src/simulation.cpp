@@ -171,6 +171,22 @@ void Simulation::Impl::buildExplicit() {
   }
 }
 
+void Simulation::Impl::placeObstacles() {
+  // Scenario obstacles (version 2) go after the bed and the explicit fixed particles, placed as addFixedDisk
+  // places one: mobile disks they overlap are lifted until no contact is deeper than the deepest the state
+  // already has (none for the lattice), so a saved scenario with the GUI's obstacles starts without a jolt.
+  const double allowed = deepestOverlap().ratio * c.Rs;
+  const double L = s.length;
+  for (const ObstacleParams& o : p.obstacles) {
+    s.fixX.push_back(std::min(o.x - L * std::floor(o.x / L), std::nextafter(L, 0.0)));
+    s.fixZ.push_back(o.z);
+    s.fixR.push_back(o.radius > 0 ? o.radius : p.radius);
+  }
+  resolveOverlaps(allowed);
+  ++s.bedVersion;
+  listValid = false;
+}
+
 void Simulation::Impl::checkExplicitParticles() {
   // Indices of the scenario's particles in engine order (mobile, then fixed after the bed), for messages.
   std::vector<int> mobileIdx, fixedIdx(static_cast<std::size_t>(s.bedCount), -1);
@@ -179,10 +195,14 @@ void Simulation::Impl::checkExplicitParticles() {
   Overlap ov = deepestOverlap();
   if (ov.coincident || ov.ratio > p.guard.maxOverlap) {
     const bool bedPartner = ov.jFixed && ov.j < s.bedCount;
+    const bool obstacle = ov.jFixed && static_cast<std::size_t>(ov.j) >= fixedIdx.size();  // p.obstacles
     ov.i = mobileIdx[static_cast<std::size_t>(ov.i)];
-    if (!bedPartner && !ov.jWall)
+    if (obstacle)
+      ov.j -= static_cast<int>(fixedIdx.size());
+    else if (!bedPartner && !ov.jWall)
       ov.j = ov.jFixed ? fixedIdx[static_cast<std::size_t>(ov.j)] : mobileIdx[static_cast<std::size_t>(ov.j)];
-    throw ValidationError(overlapMessage(ov, "particles", bedPartner ? "bed disk" : "particles"));
+    const char* partner = obstacle ? "obstacles" : "particles";
+    throw ValidationError(overlapMessage(ov, "particles", bedPartner ? "bed disk" : partner));
   }
   // Disks outside the chute are accepted (x is periodic) but said: a coordinate beyond L is usually a mistake
   // about the chute's length, and a mobile disk below the bed line falls away from the flow.
@@ -233,6 +253,7 @@ Simulation::Simulation(const SimParams& params) : m_impl(std::make_unique<Impl>(
   if (s.length < 2.0 * (2.0 * m.c.rMax + params.skin * params.radius))
     throw ValidationError("length: the chute (L = " + fmt(s.length) + " m) must be at least 2 (2 r_max + skin) = " +
                           fmt(2.0 * (2.0 * m.c.rMax + params.skin * params.radius)) + " m");
+  if (!params.obstacles.empty()) m.placeObstacles();
   if (!params.particles.empty()) m.checkExplicitParticles();
   // Gear start (physics.md §1.6): y2 = dt^2/2 g, higher values 0 (free fall is then exact).
   const double h2 = 0.5 * s.dt * s.dt;
@@ -518,9 +539,11 @@ void Simulation::addFixedDisk(double x, double z, double radius) {
     throw ValidationError("fixed disk: radius = " + fmt(radius) + " m is out of range: allowed [0.01 R, 100 R] = [" +
                           fmt(0.01 * R) + ", " + fmt(100 * R) + "] m");
   const double L = m.s.length;
-  m.s.fixX.push_back(std::min(x - L * std::floor(x / L), std::nextafter(L, 0.0)));
+  const double wrapped = std::min(x - L * std::floor(x / L), std::nextafter(L, 0.0));
+  m.s.fixX.push_back(wrapped);
   m.s.fixZ.push_back(z);
   m.s.fixR.push_back(radius);
+  m.p.obstacles.push_back({wrapped, z, radius});  // part of the scenario: a run built from params() has it
   // Lift the disks it overlaps until they overlap nothing by more than the deepest contact of the state
   // already has (the last force pass's): contacts that exist stay as they are, new ones are no deeper, so the
   // change adds no more elastic energy than the pile holds per contact. (A fixed allowance such as the bed
@@ -536,6 +559,16 @@ bool Simulation::removeFixedDiskAt(double x, double z) {
   for (std::size_t k = m.s.fixR.size(); k-- > static_cast<std::size_t>(m.s.bedCount);) {  // the newest first
     const double dx = detail::minImage(x - m.s.fixX[k], L, hL), dz = z - m.s.fixZ[k];
     if (dx * dx + dz * dz > m.s.fixR[k] * m.s.fixR[k]) continue;
+    // The scenario's entry of this disk (the newest equal one; an explicit fixed particle has none).
+    auto& obs = m.p.obstacles;
+    for (std::size_t o = obs.size(); o-- > 0;) {
+      const double ro = obs[o].radius > 0 ? obs[o].radius : m.p.radius;
+      const double xo = obs[o].x - L * std::floor(obs[o].x / L);
+      if (ro == m.s.fixR[k] && obs[o].z == m.s.fixZ[k] && std::min(xo, std::nextafter(L, 0.0)) == m.s.fixX[k]) {
+        obs.erase(obs.begin() + static_cast<std::ptrdiff_t>(o));
+        break;
+      }
+    }
     m.s.fixX.erase(m.s.fixX.begin() + static_cast<std::ptrdiff_t>(k));
     m.s.fixZ.erase(m.s.fixZ.begin() + static_cast<std::ptrdiff_t>(k));
     m.s.fixR.erase(m.s.fixR.begin() + static_cast<std::ptrdiff_t>(k));

@@ -242,6 +242,8 @@ struct Simulation::Impl {
   void validateRestored() const;
   /// A new scenario's explicit particles: refuses coincident or too deep overlaps, warns about disks outside.
   void checkExplicitParticles();
+  /// Adds the scenario's obstacles (params().obstacles) to the fixed disks and lifts what they overlap.
+  void placeObstacles();
 };
 
 /// "dt = ... s is above the stability estimate dt_max = ..." (the constructor's and the checkpoint's refusal).

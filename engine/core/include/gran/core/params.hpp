@@ -128,6 +128,14 @@ struct WallParams {
   int normal = 1;  ///< +1: the flow is above the wall (a floor); -1: below it (a lid)
 };
 
+/// A fixed obstacle (scenario version 2): a fixed disk placed after the bed, with the lattice or with explicit
+/// particles (the GUI's Shift+click obstacles, the pillars lesson). Mobile disks it overlaps when the run is
+/// built are lifted clear of it, as Simulation::addFixedDisk does.
+struct ObstacleParams {
+  double x = 0, z = 0;  ///< centre [m] (x is wrapped into the chute)
+  double radius = 0;    ///< [m]; 0 means the scenario's R
+};
+
 /// Everything that defines a run. validate() checks every field.
 struct SimParams {
   // --- system ---
@@ -151,16 +159,17 @@ struct SimParams {
   ClusterParams cluster;
   GuardParams guard;
   ProfileParams profile;
-  std::uint64_t seed = 1;               ///< seeds the bed and the initial lattice
-  std::vector<ParticleInit> particles;  ///< optional explicit initial particles (replaces the lattice)
-  std::vector<WallParams> walls;        ///< flat walls (scenario version 2), in addition to the bed
+  std::uint64_t seed = 1;                 ///< seeds the bed and the initial lattice
+  std::vector<ParticleInit> particles;    ///< optional explicit initial particles (replaces the lattice)
+  std::vector<WallParams> walls;          ///< flat walls (scenario version 2), in addition to the bed
+  std::vector<ObstacleParams> obstacles;  ///< fixed obstacles (scenario version 2), after the bed
 
   /// Throws ValidationError naming the first bad field and its allowed range.
   void validate() const;
   /// The requested chute length L0 [m] with the default rule applied.
   double requestedLength() const;
-  /// The scenario file version that holds these parameters: 2 with walls or a particle's mass, inertia or
-  /// fixed_rotation, else 1 (so files of version-1 scenarios stay byte-identical).
+  /// The scenario file version that holds these parameters: 2 with walls, obstacles or a particle's mass,
+  /// inertia or fixed_rotation, else 1 (so files of version-1 scenarios stay byte-identical).
   int scenarioVersion() const;
 };
 

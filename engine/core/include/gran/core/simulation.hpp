@@ -119,8 +119,10 @@ public:
 
   // --- interaction (the GUI's mouse: a spring drag, obstacles placed and removed), between steps ---
   // Mobile disks are named by their stable id (ParticleData::id), never by their place in the arrays, which
-  // may change. Neither change is part of the scenario: a checkpoint keeps the fixed disks (they are state)
-  // but not the external forces (the caller's, renewed between step batches).
+  // may change. Obstacles are part of the scenario: addFixedDisk and removeFixedDiskAt update
+  // params().obstacles, so a scenario written from params() and a new run built from it have them (and a
+  // checkpoint keeps them as fixed disks). External forces are not: the caller's, renewed between step batches,
+  // never in a checkpoint.
   /// Adds the constant force (fx, fz) [N] to mobile disk `id` in every step's force pass until it is
   /// replaced; (0, 0) removes it. While any external force acts, the guard's energy balance (physics.md §4
   /// case 8) is not tested: the force does work the balance does not count. Throws ValidationError for an
@@ -131,11 +133,11 @@ public:
   DiskState disk(std::int64_t id) const;
   /// Adds a fixed disk (an obstacle) at (x, z) of radius r in [0.01 R, 100 R]; x is wrapped into [0, L). Mobile
   /// disks it overlaps are lifted (no new contact deeper than the state's deepest); the neighbour rows are
-  /// rebuilt and bedVersion() changes. Throws ValidationError for bad values.
+  /// rebuilt and bedVersion() changes; params().obstacles gains it. Throws ValidationError for bad values.
   void addFixedDisk(double x, double z, double radius);
   /// Removes the obstacle (a fixed disk that is not part of the bed) whose disk contains (x, z); the
   /// contacts with it end (the shear force has no memory, physics.md §1.3: no spring to drop). Returns false,
-  /// changing nothing, when no obstacle contains the point.
+  /// changing nothing, when no obstacle contains the point. Its entry in params().obstacles goes too.
   bool removeFixedDiskAt(double x, double z);
   int bedDiskCount() const;  ///< fixedDisks()[0, bedDiskCount()) is the bed; the rest are obstacles
 
