@@ -22,7 +22,7 @@ add_library(gran_ui STATIC
   reproduce_controller.hpp reproduce_controller.cpp reproduce_menu.hpp reproduce_menu.cpp figure_runner.hpp
   figure_runner.cpp figure_panel.hpp figure_panel.cpp figure_view.hpp
   # the classroom features (docs/GUI.md: Timeline, Recording a video, Inspecting a disk, Lessons, Scales)
-  timeline.hpp timeline.cpp timeline_bar.hpp timeline_bar.cpp video_encoder.hpp video_encoder.cpp
+  timeline.hpp timeline.cpp timeline_spill.hpp timeline_spill.cpp frame_file.hpp frame_file.cpp timeline_bar.hpp timeline_bar.cpp video_encoder.hpp video_encoder.cpp
   video_recorder.hpp video_recorder.cpp disk_inspector.hpp disk_inspector.cpp lessons.hpp lessons.cpp glossary.hpp glossary.cpp
   main_window_classroom.cpp
   # the Explore menu: the regime map of a sweep database (docs/SWEEPS.md)

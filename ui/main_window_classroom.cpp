@@ -8,6 +8,7 @@
 #include <QInputDialog>
 #include <QMenu>
 #include <QPainter>
+#include <QSettings>
 #include <QStatusBar>
 
 #include <algorithm>
@@ -21,10 +22,15 @@
 #include "lessons.hpp"
 #include "main_window.hpp"
 #include "sim_controller.hpp"
+#include "timeline_spill.hpp"
 #include "video_recorder.hpp"
 #include "viewport_widget.hpp"
 
 namespace ui {
+namespace {
+// View > Timeline's disk budget [MB]: the default, and the range the dialog allows.
+constexpr int kDefaultSpillMB = 2048, kMinSpillMB = 64, kMaxSpillMB = 1 << 20;
+}  // namespace
 
 void MainWindow::buildClassroom() {
   // --- Inspector: a click on a disk ---
@@ -147,6 +153,57 @@ void MainWindow::buildClassroom() {
                                  {},
                                  "energyLog"});
   connect(log, &QAction::toggled, m_charts, &ChartsPanel::setEnergyLog);
+
+  // --- View > Timeline: the frames beyond the memory budget go to disk instead of being dropped (off by
+  // default; timeline_spill.hpp), up to a budget in MB; both remembered ---
+  FrameSpill::removeStale();  // the folders of an app that ended without removing its own (a crash)
+  const QString tl = "&View/&Timeline";
+  m_actions->menu(tl)->setToolTipsVisible(true);
+  QAction* spill = m_actions->add(
+      {tl,
+       "Keep older frames on &disk",
+       {},
+       {},
+       "Frames beyond the timeline's memory budget go to a temp folder instead of being dropped, so the scrubber "
+       "reaches them (the folder is removed when the app closes)",
+       {},
+       true,
+       false,
+       {},
+       "timelineSpill"});
+  const QSettings st;
+  spill->setData(std::clamp(m_scripted ? kDefaultSpillMB : st.value("timeline/spillMB", kDefaultSpillMB).toInt(),
+                            kMinSpillMB, kMaxSpillMB));
+  auto applySpill = [this, spill] {
+    const std::size_t mb = std::size_t(spill->data().toInt());
+    m_controller->setTimelineSpill(spill->isChecked() ? mb << 20 : 0);
+    if (const QString e = QString::fromStdString(m_controller->timeline().spillError()); !e.isEmpty())
+      statusBar()->showMessage("Timeline: " + e, 8000);
+    if (m_scripted) return;
+    QSettings s;
+    s.setValue("timeline/spill", spill->isChecked());
+    s.setValue("timeline/spillMB", spill->data().toInt());
+  };
+  connect(spill, &QAction::toggled, this, applySpill);
+  m_actions->add({tl,
+                  "Disk &budget for older frames\xe2\x80\xa6",
+                  {},
+                  [this, spill, applySpill] {
+                    bool ok = false;
+                    const int mb = QInputDialog::getInt(this, "Timeline: disk budget",
+                                                        "Older frames on disk, at most [MB] (the oldest go first):",
+                                                        spill->data().toInt(), kMinSpillMB, kMaxSpillMB, 256, &ok);
+                    if (!ok) return;
+                    spill->setData(mb);
+                    applySpill();
+                  },
+                  "How much disk the timeline's older frames may take",
+                  {},
+                  false,
+                  false,
+                  {},
+                  "timelineSpillBudget"});
+  spill->setChecked(!m_scripted && st.value("timeline/spill", false).toBool());  // toggled applies it
 
   // --- Export > Record video: start asks for the file, the frame rate and the size; a second trigger stops ---
   m_recorder = new VideoRecorder(m_controller.get(), m_viewport, this);

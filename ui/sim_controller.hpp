@@ -130,6 +130,8 @@ public:
   bool isRunning() const { return m_running.load(); }
   /// The run's history (recorded on the sim thread; readable from any thread).
   const Timeline& timeline() const { return *m_timeline; }
+  /// View > Timeline: the frames beyond the memory budget go to disk, up to capBytes (0: dropped). Any thread.
+  void setTimelineSpill(std::size_t capBytes) { m_timeline->setSpill(capBytes); }
 
 signals:
   void runningChanged(bool running);

@@ -80,6 +80,8 @@ void Timeline::reset(const gran::Simulation& sim) {
     m_frames.clear();
     m_states.clear();
     m_events.clear();
+    clearSpilledLocked();
+    m_spilling.clear();
     m_frameBytes = m_stateBytes = 0;
     m_evicted = 0;
     ++m_version;
@@ -129,11 +131,14 @@ void Timeline::recordFrame(const gran::Simulation& sim) {
   f->serial = kSerialBase + ++m_serial;
   const std::size_t b = bytesOf(*f);
   m_lastFrameStep = sim.stepCount();
-  std::lock_guard lock(m_mutex);
-  m_frames.push_back(std::move(f));
-  m_frameBytes += b;
-  enforceBudget();
-  ++m_version;
+  {
+    std::lock_guard lock(m_mutex);
+    m_frames.push_back(std::move(f));
+    m_frameBytes += b;
+    enforceBudget();
+    ++m_version;
+  }
+  flushSpill();
 }
 
 void Timeline::recordState(const gran::Simulation& sim) {
@@ -156,8 +161,15 @@ void Timeline::truncateAfter(std::int64_t step) {
     m_stateBytes -= m_states.back().bytes->capacity();
     m_states.pop_back();
   }
+  if (m_frames.empty()) {  // the branch point lies among the frames on disk
+    while (!m_spilled.empty() && m_spilled.back().step > step) {
+      if (m_spill) m_spill->remove(m_spilled.back().key);
+      m_spillBytes -= m_spilled.back().bytes;
+      m_spilled.pop_back();
+    }
+  }
   std::erase_if(m_events, [step](const TimelineEvent& e) { return e.step > step; });
-  m_lastFrameStep = m_frames.empty() ? -1 : m_frames.back()->step;
+  m_lastFrameStep = m_frames.empty() ? (m_spilled.empty() ? -1 : m_spilled.back().step) : m_frames.back()->step;
   m_lastStateStep = m_states.empty() ? -1 : m_states.back().step;
   ++m_version;
 }
@@ -172,7 +184,7 @@ void Timeline::dropKeptAt(std::int64_t step) {
     m_stateBytes -= m_states.back().bytes->capacity();
     m_states.pop_back();
   }
-  m_lastFrameStep = m_frames.empty() ? -1 : m_frames.back()->step;
+  m_lastFrameStep = m_frames.empty() ? (m_spilled.empty() ? -1 : m_spilled.back().step) : m_frames.back()->step;
   m_lastStateStep = m_states.empty() ? -1 : m_states.back().step;
 }
 
@@ -180,42 +192,171 @@ void Timeline::enforceBudget() {
   // Caller holds the lock. Keep at least the newest frame and state, whatever the budget.
   while (m_frames.size() > 1 && m_frameBytes > m_limits.frameBytes) {
     m_frameBytes -= bytesOf(*m_frames.front());
+    if (m_spillCap > 0)
+      m_spilling.push_back(std::move(m_frames.front()));  // written by flushSpill, outside the lock
+    else
+      ++m_evicted;
     m_frames.pop_front();
-    ++m_evicted;
   }
   while (m_states.size() > 1 && m_stateBytes > m_limits.stateBytes) {
     m_stateBytes -= m_states.front().bytes->capacity();
     m_states.pop_front();
   }
   // Frames older than the oldest state cannot be continued from, but they can still be watched: keep them.
-  const double oldest = m_frames.empty() ? 0 : m_frames.front()->time;
+  const double oldest = !m_spilled.empty()    ? m_spilled.front().time
+                        : !m_spilling.empty() ? m_spilling.front()->time
+                        : m_frames.empty()    ? 0
+                                              : m_frames.front()->time;
   std::erase_if(m_events, [oldest](const TimelineEvent& e) { return e.time < oldest; });
 }
 
 std::size_t Timeline::frameCount() const {
   std::lock_guard lock(m_mutex);
-  return m_frames.size();
+  return m_spilled.size() + m_spilling.size() + m_frames.size();
 }
 
 std::shared_ptr<const gran::Frame> Timeline::frame(std::size_t i) const {
+  std::shared_ptr<FrameSpill> spill;
+  std::uint64_t key = 0;
+  {
+    std::lock_guard lock(m_mutex);
+    if (i >= m_spilled.size()) {
+      i -= m_spilled.size();
+      if (i < m_spilling.size()) return m_spilling[i];
+      i -= m_spilling.size();
+      return i < m_frames.size() ? m_frames[i] : nullptr;
+    }
+    key = m_spilled[i].key;
+    if (m_lastRead.second && m_lastRead.first == key) return m_lastRead.second;
+    spill = m_spill;
+  }
+  // Read outside the lock (a large frame takes a while): the simulation thread goes on recording meanwhile. If
+  // the frame was dropped from the disk in between, the read finds no file and says so (nullptr).
+  auto f = spill ? spill->read(key) : nullptr;
   std::lock_guard lock(m_mutex);
-  return i < m_frames.size() ? m_frames[i] : nullptr;
+  if (f) m_lastRead = {key, f};
+  return f;
 }
 
 std::optional<std::size_t> Timeline::indexAtTime(double time) const {
   std::lock_guard lock(m_mutex);
-  if (m_frames.empty()) return std::nullopt;
-  auto it = std::upper_bound(m_frames.begin(), m_frames.end(), time,
-                             [](double t, const std::shared_ptr<const gran::Frame>& f) { return t < f->time; });
-  return it == m_frames.begin() ? 0 : std::size_t(it - m_frames.begin()) - 1;
+  const std::size_t n = m_spilled.size() + m_spilling.size() + m_frames.size();
+  if (n == 0) return std::nullopt;
+  // The newest frame at or before `time`: search the part it lies in (each part is in time order).
+  if (!m_frames.empty() && m_frames.front()->time <= time) {
+    auto it = std::upper_bound(m_frames.begin(), m_frames.end(), time,
+                               [](double t, const std::shared_ptr<const gran::Frame>& f) { return t < f->time; });
+    return m_spilled.size() + m_spilling.size() + std::size_t(it - m_frames.begin()) - 1;
+  }
+  if (!m_spilling.empty() && m_spilling.front()->time <= time) {
+    auto it = std::upper_bound(m_spilling.begin(), m_spilling.end(), time,
+                               [](double t, const std::shared_ptr<const gran::Frame>& f) { return t < f->time; });
+    return m_spilled.size() + std::size_t(it - m_spilling.begin()) - 1;
+  }
+  auto it =
+      std::upper_bound(m_spilled.begin(), m_spilled.end(), time, [](double t, const Spilled& f) { return t < f.time; });
+  return it == m_spilled.begin() ? 0 : std::size_t(it - m_spilled.begin()) - 1;
 }
 
 std::vector<double> Timeline::frameTimes() const {
   std::lock_guard lock(m_mutex);
   std::vector<double> t;
-  t.reserve(m_frames.size());
+  t.reserve(m_spilled.size() + m_spilling.size() + m_frames.size());
+  for (const auto& f : m_spilled) t.push_back(f.time);
+  for (const auto& f : m_spilling) t.push_back(f->time);
   for (const auto& f : m_frames) t.push_back(f->time);
   return t;
+}
+
+// --- frames on disk ---
+
+void Timeline::setSpill(std::size_t capBytes, const QString& root) {
+  std::lock_guard lock(m_mutex);
+  m_spillCap = capBytes;
+  m_spillError.clear();
+  if (capBytes == 0) {
+    clearSpilledLocked();
+  } else if (!m_spill) {
+    auto spill = std::make_shared<FrameSpill>(root);
+    if (spill->ok()) {
+      m_spill = std::move(spill);
+    } else {
+      m_spillError = spill->error();
+      m_spillCap = 0;
+    }
+  }
+  ++m_version;
+}
+
+void Timeline::clearSpilledLocked() {
+  for (const Spilled& f : m_spilled)
+    if (m_spill) m_spill->remove(f.key);
+  m_spilled.clear();
+  m_spillBytes = 0;
+  m_lastRead = {};
+}
+
+void Timeline::flushSpill() {
+  // Simulation thread only (as everything that changes the history). The frames in m_spilling stay visible to
+  // readers while they are written.
+  for (;;) {
+    std::shared_ptr<const gran::Frame> f;
+    std::shared_ptr<FrameSpill> spill;
+    std::uint64_t key = 0;
+    {
+      std::lock_guard lock(m_mutex);
+      if (m_spilling.empty()) return;
+      f = m_spilling.front();
+      spill = m_spill;
+      key = ++m_spillKey;
+    }
+    const std::size_t bytes = spill ? spill->write(*f, key) : 0;
+    std::lock_guard lock(m_mutex);
+    m_spilling.pop_front();
+    if (bytes == 0 || m_spillCap == 0) {  // could not be written, or spilling was turned off meanwhile
+      if (bytes > 0) spill->remove(key);
+      if (bytes == 0 && m_spillCap > 0) {
+        m_spillError = spill ? spill->error() : "no folder for the timeline's frames";
+        m_spillCap = 0;  // a full disk: drop frames again rather than fail at every one
+      }
+      ++m_evicted;
+    } else {
+      m_spilled.push_back({f->step, f->time, key, bytes});
+      m_spillBytes += bytes;
+      while (m_spilled.size() > 1 && m_spillBytes > m_spillCap) {
+        spill->remove(m_spilled.front().key);
+        m_spillBytes -= m_spilled.front().bytes;
+        m_spilled.pop_front();
+        ++m_evicted;
+      }
+    }
+    ++m_version;
+  }
+}
+
+std::size_t Timeline::spillCap() const {
+  std::lock_guard lock(m_mutex);
+  return m_spillCap;
+}
+
+std::size_t Timeline::spilledCount() const {
+  std::lock_guard lock(m_mutex);
+  return m_spilled.size();
+}
+
+std::size_t Timeline::spilledBytes() const {
+  std::lock_guard lock(m_mutex);
+  return m_spillBytes;
+}
+
+QString Timeline::spillPath() const {
+  std::lock_guard lock(m_mutex);
+  return m_spill ? m_spill->path() : QString();
+}
+
+std::string Timeline::spillError() const {
+  std::lock_guard lock(m_mutex);
+  return m_spillError;
 }
 
 std::optional<TimelineState> Timeline::stateAtOrBefore(std::int64_t step) const {

@@ -5,6 +5,10 @@
 // the oldest frames and states go first (a ring). Written by the simulation thread only (observe()), read by
 // the GUI thread under a short lock; frames are immutable and shared, so readers never copy disk data.
 //
+// Optionally (setSpill, View ▸ Timeline in the app) the frames the memory budget would drop go to disk instead
+// (timeline_spill.hpp), up to a size cap, and the scrubber still reaches them: frame(i) reads such a frame back.
+// Full states are never spilled (a moment older than the oldest kept state can be watched, not continued from).
+//
 // Why states at every change: "continue from here" restores the newest state at or before the chosen frame
 // and steps forward to it. The engine is deterministic (bit-identical for every thread count), so this
 // reproduces the frame exactly, provided no live change happened in between; a state recorded at the very
@@ -22,6 +26,7 @@
 
 #include "gran/core/frame.hpp"
 #include "gran/core/simulation.hpp"
+#include "timeline_spill.hpp"
 
 namespace ui {
 
@@ -50,6 +55,19 @@ public:
   explicit Timeline(Limits limits);
   Timeline() : Timeline(Limits{}) {}
 
+  // --- any thread ---
+  /// Frames beyond the memory budget go to disk, up to `capBytes` there (the oldest on disk go first); 0: off
+  /// (they are dropped, and those on disk are deleted). The folder is made under `root` on first use.
+  void setSpill(std::size_t capBytes, const QString& root = QDir::tempPath());
+  std::size_t spillCap() const;
+  /// Frames on disk, their bytes, and the folder ("" before the first spill).
+  std::size_t spilledCount() const;
+  std::size_t spilledBytes() const;
+  QString spillPath() const;
+  /// Why frames could not be kept on disk (a full disk, no temp folder); empty when all went well. After such
+  /// a failure the timeline drops frames again until setSpill is called anew.
+  std::string spillError() const;
+
   // --- simulation thread ---
   /// A new run (preset, scenario, checkpoint): forget everything and record its first frame and state.
   void reset(const gran::Simulation& sim);
@@ -65,7 +83,7 @@ public:
 
   // --- any thread ---
   std::size_t frameCount() const;
-  /// Frame i, oldest first (nullptr if out of range).
+  /// Frame i, oldest first, those on disk included (read back from disk); nullptr if out of range or unreadable.
   std::shared_ptr<const gran::Frame> frame(std::size_t i) const;
   /// Index of the newest kept frame at or before `time` [s] (0 if all are later); nullopt if empty.
   std::optional<std::size_t> indexAtTime(double time) const;
@@ -78,7 +96,7 @@ public:
   /// Bytes held by frames and by states (estimates of the heap used).
   std::size_t frameBytes() const;
   std::size_t stateBytes() const;
-  /// Frames dropped to stay within the budget since the run started.
+  /// Frames dropped to stay within the budgets (memory, and the disk's when spilling) since the run started.
   std::int64_t framesEvicted() const;
   /// Increases whenever anything changed (readers compare it to skip work).
   std::uint64_t version() const;
@@ -102,11 +120,29 @@ private:
   void truncateAfter(std::int64_t step);
   void dropKeptAt(std::int64_t step);
   void enforceBudget();
+  /// Writes the frames enforceBudget moved to m_spilling (outside the lock), then keeps the disk within its cap.
+  void flushSpill();
+  void clearSpilledLocked();
   std::int64_t frameEvery(const gran::Simulation& sim) const;
   std::int64_t stateEvery(const gran::Simulation& sim) const;
 
   Limits m_limits;
   mutable std::mutex m_mutex;
+  /// A frame on disk: what the index needs without reading it.
+  struct Spilled {
+    std::int64_t step = 0;
+    double time = 0;
+    std::uint64_t key = 0;
+    std::size_t bytes = 0;
+  };
+  // The index runs over m_spilled (oldest), then m_spilling (being written), then m_frames (in memory).
+  std::deque<Spilled> m_spilled;
+  std::deque<std::shared_ptr<const gran::Frame>> m_spilling;
+  std::shared_ptr<FrameSpill> m_spill;
+  std::size_t m_spillCap = 0, m_spillBytes = 0;
+  std::uint64_t m_spillKey = 0;
+  std::string m_spillError;
+  mutable std::pair<std::uint64_t, std::shared_ptr<const gran::Frame>> m_lastRead;  // scrubbing re-reads one
   std::deque<std::shared_ptr<const gran::Frame>> m_frames;
   std::deque<TimelineState> m_states;
   std::vector<TimelineEvent> m_events;

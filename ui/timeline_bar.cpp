@@ -107,12 +107,21 @@ void TimelineBar::refresh() {
     m_label->setText(m_shown ? QString("t = %1 s of %2").arg(m_shown->time, 0, 'f', 2).arg(range)
                              : QString("live; kept %1").arg(range));
   }
-  m_label->setToolTip(QString("%1 frames and %2 full states kept (%3 MB of %4 MB); %5 older frames dropped")
-                          .arg(n)
-                          .arg(tl.stateCount())
-                          .arg(mb, 0, 'f', 1)
-                          .arg(double(tl.limits().frameBytes + tl.limits().stateBytes) / double(1 << 20), 0, 'f', 0)
-                          .arg(tl.framesEvicted()));
+  QString tip = QString("%1 frames and %2 full states kept (%3 MB of %4 MB in memory); %5 older frames dropped")
+                    .arg(n)
+                    .arg(tl.stateCount())
+                    .arg(mb, 0, 'f', 1)
+                    .arg(double(tl.limits().frameBytes + tl.limits().stateBytes) / double(1 << 20), 0, 'f', 0)
+                    .arg(tl.framesEvicted());
+  // View > Timeline > Keep older frames on disk.
+  if (tl.spillCap() > 0 || tl.spilledCount() > 0)
+    tip += QString("\n%1 of the frames on disk (%2 MB of %3 MB, in %4)")
+               .arg(tl.spilledCount())
+               .arg(double(tl.spilledBytes()) / double(1 << 20), 0, 'f', 1)
+               .arg(double(tl.spillCap()) / double(1 << 20), 0, 'f', 0)
+               .arg(tl.spillPath());
+  if (const std::string e = tl.spillError(); !e.empty()) tip += "\nNot kept on disk: " + QString::fromStdString(e);
+  m_label->setToolTip(tip);
 }
 
 bool TimelineBar::showIndex(int i) {

@@ -4,12 +4,14 @@
 // moment, lessons set up their runs (the first demo starts paused at 1x real time with a caption; the paper's
 // time step blows up and the history before it is kept), and a live recording writes a video.
 #include <QAction>
+#include <QActionGroup>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QToolButton>
 #include <QMenu>
 #include <QPainter>
 #include <QProcess>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTemporaryDir>
@@ -177,6 +179,38 @@ private slots:
     // Loading another preset hides the caption.
     w.loadPreset("smoke");
     QVERIFY(!w.caption()->isVisible());
+  }
+
+  /// Session 5's last check saw the first demo coloured by speed on a machine whose settings remembered the
+  /// dark theme. The lesson's colour mode must win over a remembered one, at a plain launch and when the lesson
+  /// is set up from the panel; the remembered theme stays.
+  void theFirstDemoIsColouredByClusterWhateverWasRemembered() {
+    {
+      QSettings s;
+      s.setValue("view/color", int(ColorMode::Speed));
+      s.setValue("theme", "dark");
+    }
+    int code = -1;
+    const std::optional<AppOptions> parsed = parseAppOptions({"chute-gui"}, &code);
+    QVERIFY(parsed && parsed->firstDemo);
+    {
+      MainWindow w(*parsed);
+      w.resize(1280, 720);
+      w.show();
+      QVERIFY(QTest::qWaitForWindowExposed(&w));
+      QTRY_VERIFY_WITH_TIMEOUT(w.viewport()->shownFrame(), 20000);
+      QCOMPARE(w.viewport()->viewStyle().mode, ColorMode::Cluster);
+      QCOMPARE(w.actionTable()->group("colour")->checkedAction()->data().toInt(), int(ColorMode::Cluster));
+      QVERIFY(w.viewport()->viewStyle().dark);
+      // Another colour chosen, then the lesson set up again from the panel: its colour again.
+      w.actionTable()->group("colour")->actions().at(int(ColorMode::Spin))->trigger();
+      QCOMPARE(w.viewport()->viewStyle().mode, ColorMode::Spin);
+      w.startLesson(0);
+      QCOMPARE(w.viewport()->viewStyle().mode, ColorMode::Cluster);
+    }
+    QSettings s;
+    s.remove("view/color");
+    s.remove("theme");
   }
 
   /// Issue 13 at 1280x720: the Lessons dock used to open as a third column on the right and narrowed the view;

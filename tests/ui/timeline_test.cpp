@@ -1,17 +1,24 @@
 // SPDX-License-Identifier: MIT
 // The timeline (ui/timeline.hpp): frames at the chosen interval within the memory budget, live changes as
 // events with a full state at the step they took effect, "continue from here" reproducing the recorded frame
-// bit for bit (the engine is deterministic), and a history that survives a blow-up rollback.
+// bit for bit (the engine is deterministic), a history that survives a blow-up rollback, and the older frames
+// kept on disk when that is on (timeline_spill.hpp): reachable, within the disk cap, cleaned up.
 // Runs without GL (offscreen).
+#include <QDir>
+#include <QFile>
 #include <QSignalSpy>
+#include <QSysInfo>
+#include <QTemporaryDir>
 #include <QTest>
 
 #include <chrono>
 #include <cmath>
 
+#include "frame_file.hpp"
 #include "gran/io/presets.hpp"
 #include "sim_controller.hpp"
 #include "timeline.hpp"
+#include "timeline_spill.hpp"
 
 using namespace ui;
 using namespace std::chrono_literals;
@@ -99,6 +106,133 @@ private slots:
     QCOMPARE(tl.frame(0)->step, std::int64_t(890));
     QCOMPARE(tl.framesEvicted(), std::int64_t(101 - 12));
     QVERIFY(!tl.stateAtOrBefore(500));  // older states are gone too
+  }
+
+  void withSpillOnTheOlderFramesGoToDiskAndStayReachable() {
+    // The budget of the test above (12 frames in memory), with "keep older frames on disk": nothing is dropped,
+    // every frame reads back exactly as recorded (compared with frames of a second, identical run), the index
+    // and the times cover the frames on disk, and the folder goes with the timeline.
+    QTemporaryDir root;
+    gran::SimParams p = gran::preset("smoke");
+    gran::Simulation sim(p), twin(p);
+    Timeline::Limits lim;
+    lim.frameInterval = 10 * p.dt;
+    lim.stateInterval = 100 * p.dt;
+    gran::Frame probe;
+    gran::fillFrame(sim, probe);
+    lim.frameBytes = 12 * Timeline::bytesOf(probe) + Timeline::bytesOf(probe) / 2;
+    QString folder;
+    {
+      Timeline tl(lim);
+      tl.setSpill(std::size_t(64) << 20, root.path());
+      QVERIFY2(tl.spillError().empty(), tl.spillError().c_str());
+      tl.reset(sim);
+      run(sim, tl, 1000);
+      QCOMPARE(tl.frameCount(), std::size_t(101));  // steps 0, 10, ..., 1000: none dropped
+      QCOMPARE(tl.framesEvicted(), std::int64_t(0));
+      QCOMPARE(tl.spilledCount(), std::size_t(101 - 12));
+      QVERIFY(tl.frameBytes() <= lim.frameBytes);  // memory stays within its budget
+      folder = tl.spillPath();
+      QVERIFY(folder.startsWith(root.path()));
+      QCOMPARE(QDir(folder).entryList({"frame-*.bin"}, QDir::Files).size(), 101 - 12);
+      for (std::size_t i = 0; i < tl.frameCount(); ++i) {
+        const std::int64_t step = std::int64_t(10 * i);
+        while (twin.stepCount() < step) QVERIFY(twin.step(step - twin.stepCount()).ok);
+        gran::Frame want;
+        gran::fillFrame(twin, want);
+        const auto got = tl.frame(i);
+        QVERIFY2(got, qPrintable(QString("frame %1").arg(i)));
+        QVERIFY2(samePositions(*got, want) && got->r == want.r && got->clusterId == want.clusterId &&
+                     got->bedX == want.bedX && got->energies.translational == want.energies.translational,
+                 qPrintable(QString("frame %1 (step %2)").arg(i).arg(got->step)));
+      }
+      QCOMPARE(*tl.indexAtTime(tl.frame(3)->time), std::size_t(3));           // on disk
+      QCOMPARE(*tl.indexAtTime(tl.frame(95)->time + 1e-9), std::size_t(95));  // in memory
+      QCOMPARE(tl.frameTimes().size(), std::size_t(101));
+      // A run that goes back to step 300 (a rollback, or "continue from here") drops what lies after it, on
+      // disk as well.
+      const auto bytes = tl.stateAtOrBefore(0)->bytes;
+      gran::Simulation back = gran::Simulation::deserialize(*bytes);
+      QVERIFY(back.step(300).ok);
+      tl.rewound(back);
+      QCOMPARE(tl.frameCount(), std::size_t(31));
+      QCOMPARE(QDir(folder).entryList({"frame-*.bin"}, QDir::Files).size(), 31);
+      // Turned off: the frames on disk go, and the timeline drops frames again.
+      tl.setSpill(0);
+      QCOMPARE(tl.spilledCount(), std::size_t(0));
+      QCOMPARE(QDir(folder).entryList({"frame-*.bin"}, QDir::Files).size(), 0);
+    }
+    QVERIFY(!QDir(folder).exists());  // removed with the timeline (the app's exit)
+  }
+
+  void theDiskCapDropsTheOldestFramesOnDisk() {
+    QTemporaryDir root;
+    gran::SimParams p = gran::preset("smoke");
+    gran::Simulation sim(p);
+    Timeline::Limits lim;
+    lim.frameInterval = 10 * p.dt;
+    gran::Frame probe;
+    gran::fillFrame(sim, probe);
+    const std::size_t onDisk = frameBytes(probe).size();  // every smoke frame has the same size on disk
+    lim.frameBytes = 12 * Timeline::bytesOf(probe) + Timeline::bytesOf(probe) / 2;
+    Timeline tl(lim);
+    tl.setSpill(20 * onDisk + onDisk / 2, root.path());  // room for 20 frames on disk
+    tl.reset(sim);
+    run(sim, tl, 1000);
+    QCOMPARE(tl.spilledCount(), std::size_t(20));
+    QVERIFY(tl.spilledBytes() <= tl.spillCap());
+    QCOMPARE(tl.frameCount(), std::size_t(32));
+    QCOMPARE(tl.framesEvicted(), std::int64_t(101 - 32));
+    QCOMPARE(tl.frame(0)->step, std::int64_t(690));  // the oldest kept is the oldest on disk
+    QCOMPARE(QDir(tl.spillPath()).entryList({"frame-*.bin"}, QDir::Files).size(), 20);
+  }
+
+  void aStaleSpillFolderIsRemovedAndALiveOneKept() {
+    // A folder whose lock names a process that is gone (a crash) is removed at the next start; the folder of a
+    // running app (this one) is not.
+    QTemporaryDir root;
+    FrameSpill live(root.path());
+    QVERIFY(live.ok());
+    const QString stale = root.filePath(QString(FrameSpill::kPrefix) + "crashed");
+    QVERIFY(QDir().mkpath(stale));
+    {
+      QFile lock(stale + "/owner.lock");
+      QVERIFY(lock.open(QIODevice::WriteOnly));
+      // QLockFile's format: pid, application name, host name. No process has this pid (above pid_max).
+      lock.write("2147483646\nchute-gui\n" + QSysInfo::machineHostName().toUtf8() + "\n");
+    }
+    QFile frame(stale + "/frame-000000000001.bin");
+    QVERIFY(frame.open(QIODevice::WriteOnly));
+    frame.close();
+    QCOMPARE(FrameSpill::removeStale(root.path()), 1);
+    QVERIFY(!QDir(stale).exists());
+    QVERIFY(QDir(live.path()).exists());
+  }
+
+  void aFrameRoundTripsThroughItsFileFormat() {
+    gran::SimParams p = gran::preset("smoke");
+    p.walls = {{-5, 1}};
+    gran::Simulation sim(p);
+    QVERIFY(sim.step(300).ok);
+    gran::Frame f;
+    gran::fillFrame(sim, f);
+    f.serial = 77;
+    f.status = "a status line";
+    f.stepsPerSecond = 1234.5;
+    f.profile.h = {1, 2};
+    f.profile.vx = {-1, NAN};
+    f.profile.samples = 3;
+    const gran::Frame g = frameFromBytes(frameBytes(f));
+    QCOMPARE(frameBytes(g), frameBytes(f));  // every field written is read back (NaN included, bit for bit)
+    QVERIFY(samePositions(g, f));
+    QCOMPARE(g.walls.size(), std::size_t(1));
+    QCOMPARE(g.walls[0].normal, 1);
+    QCOMPARE(g.status, f.status);
+    QCOMPARE(g.energies.potential, f.energies.potential);
+    QCOMPARE(g.stability.dtMax, f.stability.dtMax);
+    std::vector<unsigned char> cut = frameBytes(f);
+    cut.resize(cut.size() - 3);
+    QVERIFY_THROWS_EXCEPTION(std::runtime_error, frameFromBytes(cut));
   }
 
   void aRollbackDropsOnlyWhatLiesAfterIt() {
