@@ -3,7 +3,10 @@
 #include "gran/core/restitution.hpp"
 
 #include <cmath>
+#include <map>
+#include <mutex>
 #include <sstream>
+#include <tuple>
 
 namespace gran {
 namespace {
@@ -74,7 +77,24 @@ double restitutionSpeed(const SimParams& p) {
 }
 
 double restitutionOf(const SimParams& p) {
-  return hertzRestitution(p.contact.kN, 0.5 * p.mass, p.contact.gammaN, restitutionSpeed(p), p.contact.clampNormal);
+  // Memoised: every scenario, manifest and provenance block quotes the restitution, and for an overdamped
+  // contact (the paper's, physics.md §2.2) each evaluation integrates all 50 contact times (~4 ms), which
+  // made up most of a short run's start-up CPU. The key is every input, so the value is the same bits.
+  using Key = std::tuple<double, double, double, double, bool>;
+  static std::mutex mutex;
+  static std::map<Key, double> cache;
+  const Key key{p.contact.kN, 0.5 * p.mass, p.contact.gammaN, restitutionSpeed(p), p.contact.clampNormal};
+  if (!std::isfinite(std::get<0>(key) + std::get<1>(key) + std::get<2>(key) + std::get<3>(key)))
+    return std::apply(hertzRestitution, key);  // NaN would break the map's ordering
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (const auto it = cache.find(key); it != cache.end()) return it->second;
+  }
+  const double e = std::apply(hertzRestitution, key);
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (cache.size() >= 256) cache.clear();  // bounded: a sweep or a GUI session sees many parameter sets
+  cache.emplace(key, e);
+  return e;
 }
 
 void applyRestitution(SimParams& p) {
