@@ -319,7 +319,11 @@ void MainWindow::applyViewStyle() {
   s.speedScale = m_speedScale;  // View > Scales (main_window_classroom.cpp)
   s.spinScale = m_spinScale;
   m_viewport->setViewStyle(s);
+}
+
+void MainWindow::rememberViewStyle() {
   if (m_scripted) return;
+  const ViewStyle& s = m_viewport->viewStyle();
   QSettings st;
   st.setValue("view/color", int(s.mode));
   st.setValue("view/map", int(s.map));

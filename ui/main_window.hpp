@@ -100,6 +100,9 @@ private:
   void showBanner(const QString& html);
   void togglePresentation(bool on);
   void applyViewStyle();
+  /// Remembers the colour mode and map (QSettings) the user chose in View ▸ Colour: only the user's own choice,
+  /// never a lesson's or a figure's, so a lesson does not change what the next launch shows.
+  void rememberViewStyle();
   void applyFigureView(const FigureView& view);
   void setScenarioName(const QString& name);
   void startMeasure(double seconds);

@@ -124,12 +124,25 @@ void MainWindow::buildSimulationMenu() {
 void MainWindow::buildViewMenu() {
   const QString view = "&View";
   const char* colours[] = {"&Plain (paper style)", "By &speed", "By &cluster", "By s&pin"};
+  const char* said[] = {"plain (paper style)", "by speed", "by cluster", "by spin"};
   for (int i = 0; i < 4; ++i)
-    m_actions->add({view + "/&Colour", colours[i], QKeySequence(Qt::Key_1 + i), [this] { applyViewStyle(); }, {},
-                    "colour", false, i == 0, i});
+    m_actions->add({view + "/&Colour", colours[i], QKeySequence(Qt::Key_1 + i),
+                    [this, i, name = QString(said[i])] {
+                      applyViewStyle();
+                      rememberViewStyle();
+                      // The keys 1-4 work wherever the focus is (issue 13), also on a button or a radio button
+                      // of the form, where a typed number is not an edit: say what changed.
+                      statusBar()->showMessage(
+                          QString("Colour: %1 (View \xe2\x96\xb8 Colour, key %2)").arg(name).arg(i + 1), 5000);
+                    },
+                    {}, "colour", false, i == 0, i});
   for (int i = 0; i < 2; ++i)
-    m_actions->add({view + "/Colour &map", i == 0 ? "&Viridis" : "&Cividis", {}, [this] { applyViewStyle(); }, {},
-                    "colourmap", false, i == 0, i});
+    m_actions->add({view + "/Colour &map", i == 0 ? "&Viridis" : "&Cividis", {},
+                    [this] {
+                      applyViewStyle();
+                      rememberViewStyle();
+                    },
+                    {}, "colourmap", false, i == 0, i});
   auto style = [this] { applyViewStyle(); };
   m_actions->add({
       {view, "Velocity &sticks", Qt::Key_V, style, {}, {}, true, true, {}, "sticks"},

@@ -11,6 +11,8 @@
 #include <QMenu>
 #include <QPainter>
 #include <QProcess>
+#include <QRadioButton>
+#include <QStatusBar>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
@@ -182,8 +184,10 @@ private slots:
   }
 
   /// Session 5's last check saw the first demo coloured by speed on a machine whose settings remembered the
-  /// dark theme. The lesson's colour mode must win over a remembered one, at a plain launch and when the lesson
-  /// is set up from the panel; the remembered theme stays.
+  /// dark theme. The lesson's colour mode wins over a remembered one, at a plain launch and when the lesson is
+  /// set up from the panel; the remembered theme stays, and so does the remembered colour mode (a lesson's
+  /// choice is not the user's: it used to overwrite it). What changed the colours then was a typed "2" with the
+  /// focus on a form control: keys 1-4 are the colour shortcuts wherever the focus is; the status bar says so.
   void theFirstDemoIsColouredByClusterWhateverWasRemembered() {
     {
       QSettings s;
@@ -198,15 +202,31 @@ private slots:
       w.resize(1280, 720);
       w.show();
       QVERIFY(QTest::qWaitForWindowExposed(&w));
+      w.activateWindow();
+      QVERIFY(QTest::qWaitForWindowActive(&w));  // window shortcuts need the active window
       QTRY_VERIFY_WITH_TIMEOUT(w.viewport()->shownFrame(), 20000);
       QCOMPARE(w.viewport()->viewStyle().mode, ColorMode::Cluster);
       QCOMPARE(w.actionTable()->group("colour")->checkedAction()->data().toInt(), int(ColorMode::Cluster));
       QVERIFY(w.viewport()->viewStyle().dark);
+      QCOMPARE(QSettings().value("view/color").toInt(), int(ColorMode::Speed));  // the user's choice stays
+      // A "2" typed with the focus on a radio button of the form (Tab, then a number): By speed, and said.
+      QRadioButton* rough = nullptr;
+      for (QRadioButton* r : w.controls()->findChildren<QRadioButton*>())
+        if (r->text().remove('&') == "Rough") rough = r;
+      QVERIFY(rough);
+      rough->setFocus(Qt::TabFocusReason);
+      QTest::keyClick(rough, Qt::Key_2);
+      QTRY_COMPARE(w.viewport()->viewStyle().mode, ColorMode::Speed);
+      QVERIFY2(w.statusBar()->currentMessage().contains("Colour: by speed (View"),
+               qPrintable(w.statusBar()->currentMessage()));
+      QVERIFY(rough->isChecked());  // the bed did not change
       // Another colour chosen, then the lesson set up again from the panel: its colour again.
       w.actionTable()->group("colour")->actions().at(int(ColorMode::Spin))->trigger();
       QCOMPARE(w.viewport()->viewStyle().mode, ColorMode::Spin);
+      QCOMPARE(QSettings().value("view/color").toInt(), int(ColorMode::Spin));  // chosen in View > Colour
       w.startLesson(0);
       QCOMPARE(w.viewport()->viewStyle().mode, ColorMode::Cluster);
+      QCOMPARE(QSettings().value("view/color").toInt(), int(ColorMode::Spin));
     }
     QSettings s;
     s.remove("view/color");

@@ -60,10 +60,12 @@ private slots:
     ViewportWidget* v = w->viewport();
     const auto f = v->shownFrame();
     QCOMPARE(f->walls.size(), std::size_t(2));
+    // Zoomed out, so the walls lie clear of the overlay plates along the view's top and bottom edges.
+    v->zoomOut();
+    v->zoomOut();
     QTest::qWait(300);  // the overlay image (where the walls are painted) is redrawn at most every 100 ms
 
-    // The view: 0.3 R into each wall's band, along the middle of the view (clear of the overlay plates), the
-    // bed's colours; half-way between the walls, where no disk is, none of them.
+    // The view: 0.3 R into each wall's band, along the middle of the view, the bed's colours; half-way between the walls, where no disk is, none of them.
     const QImage img = v->grabFramebuffer();
     const double dpr = double(img.width()) / v->width();
     auto count = [&](double z) {
