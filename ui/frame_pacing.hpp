@@ -3,7 +3,8 @@
 // several MB of copies plus conversions, taken from the simulation's own time: it is built only when the
 // display has taken the previous one (so never faster than the screen draws, at most ~60 per second), with
 // a slow fallback so plots and the status bar keep moving while the view is hidden or minimised. The
-// whole-state diagnostics (energies, stability estimate) are recomputed at most a few times a second.
+// whole-state diagnostics (energies, stability estimate) are recomputed at most a few times a second (once a
+// second from 200,000 disks).
 #pragma once
 
 #include <chrono>
@@ -18,6 +19,10 @@ struct FramePacing {
   std::size_t largeN = 20000;  ///< from this many disks a frame costs the simulation's core time: throttle
   Duration fallbackPeriod = std::chrono::milliseconds(250);     ///< publish even if nobody took the last one
   Duration diagnosticsPeriod = std::chrono::milliseconds(250);  ///< energies() + stability() refresh
+  /// From hugeN disks the refresh is once a second: each of the two passes costs a third of a step, and at
+  /// N = 1,000,000 a step is tens of milliseconds (at a few frames a second they were recomputed every frame).
+  Duration hugeDiagnosticsPeriod = std::chrono::seconds(1);
+  std::size_t hugeN = 200000;
 
   /// dirty: the state changed since the last frame; idle: paused (every change is shown at once);
   /// consumed: the display took the last frame; sinceLast: time since the last frame was published.
@@ -30,9 +35,9 @@ struct FramePacing {
     return consumed || sinceLast >= fallbackPeriod;
   }
   /// Whether a frame may copy the diagnostics of the previous one (computed sinceDiagnostics ago) instead
-  /// of recomputing them. Never while idle (a paused state is shown exactly) or after a command.
-  bool reuseDiagnostics(bool idle, bool commandApplied, Duration sinceDiagnostics) const {
-    return !idle && !commandApplied && sinceDiagnostics < diagnosticsPeriod;
+  /// of recomputing them. Never while idle (a paused state is shown exactly) or after a command. n: mobile disks.
+  bool reuseDiagnostics(bool idle, bool commandApplied, Duration sinceDiagnostics, std::size_t n = 0) const {
+    return !idle && !commandApplied && sinceDiagnostics < (n >= hugeN ? hugeDiagnosticsPeriod : diagnosticsPeriod);
   }
 };
 

@@ -73,7 +73,8 @@ void frameToInstances(const gran::Frame& f, const ViewStyle& s, Instances& out) 
     // Paper's snapshots: the stick's length is |v| / v_max of the frame, in units of the radius.
     // With a locked scale a faster disk's stick is capped at its radius (the colour saturates likewise).
     double sx = f.vx[i] * inv, sz = f.vz[i] * inv;
-    if (const double len = std::hypot(sx, sz); len > 1) {
+    if (const double len2 = sx * sx + sz * sz; len2 > 1) {  // no hypot(): a libm call per disk at N = 10^6
+      const double len = std::sqrt(len2);
       sx /= len;
       sz /= len;
     }

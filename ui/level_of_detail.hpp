@@ -44,13 +44,21 @@ std::vector<float> visiblePeriodOffsets(double v0, double v1, double x0, double 
 /// extra periods) is what keeps the frame rate. Returns the number of disks kept in both lists.
 std::size_t cullToView(const std::vector<DiskInstance>& all, double v0x, double v1x, double v0z, double v1z,
                        double length, bool ghosts, std::vector<DiskInstance>& main, std::vector<DiskInstance>& ghost);
+/// The `ghost` list of cullToView only. The dots level draws the frame's own list (rasterizeDots skips what
+/// falls off the image): at N = 1,000,000 copying the disks in view is 32 MB a frame.
+std::size_t cullGhostsToView(const std::vector<DiskInstance>& all, double v0x, double v1x, double v0z, double v1z,
+                             double length, bool ghosts, std::vector<DiskInstance>& ghost);
 
 /// The "dots" level on the CPU: each disk becomes a small square of its fill colour in `img` (device pixels,
 /// Format_RGBA8888_Premultiplied, dpr = device pixels per logical pixel), blended over what is there with
 /// its coverage (disk area over square area, at most 1) times `opacity`, so a packed pile looks as dense as
-/// it is. Disks shifted by offsetX [m]. One pixel write per sub-pixel disk: at N = 100,000 this takes about
-/// a millisecond, where a software GL spends tens of milliseconds pushing 100,000 points through its
-/// vertex pipeline. Returns the number of disks that landed in the image.
+/// it is. Disks smaller than one pixel are summed per pixel first (their areas add up, as packed disks do
+/// not overlap: covered fraction min(1, sum), colour the coverage-weighted mean) and blended once at the end
+/// of the call, over the squares of larger disks: with the whole chute in view at N = 1,000,000 a pixel holds
+/// hundreds of disks of 1/10,000 px^2 each, which one 8-bit blend per disk would round away. Disks shifted by
+/// offsetX [m]. One pixel update per sub-pixel disk: at N = 100,000 this takes about a millisecond, where a
+/// software GL spends tens of milliseconds pushing 100,000 points through its vertex pipeline. Returns the
+/// number of disks that landed in the image.
 /// colour: the fill, or the outline colour (plain mode: a sub-pixel disk in the full drawing is all outline,
 /// since the ring is never thinner than a pixel, so dots match what full detail shows).
 enum class DotColour { Fill, Line };

@@ -5,6 +5,7 @@
 #include <QMetaObject>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <stdexcept>
 
@@ -54,10 +55,15 @@ void SimController::Worker::liveChanged(const char* what) {
 void SimController::Worker::replaced() {
   drag.release();         // the dragged disk belonged to the previous run
   lastPublished.reset();  // a new run: its bed version and diagnostics start afresh
+  spareFrames = {};       // sized for the previous run
   observer.fn = nullptr;  // it belonged to the previous run
   status.clear();
   pendingSteps = 0;
   stepsAtLastFrame = sim->stepCount();
+  // The batch size's first guess for this run, from an optimistic 1e8 atom-steps/s (BENCHMARKS.md: 3-8e7 on
+  // one thread): a batch ends only at a sampler's step, so a guess made for a small run would make the first
+  // batch of a 1,000,000-disk run hundreds of steps, and the window deaf for tens of seconds.
+  secondsPerStep = std::max(1e-5, 1e-8 * double(sim->mobileCount()));
   configureSampling();
   owner.m_timeline->reset(*sim);  // a new run: a new history
   anchor();
@@ -395,7 +401,26 @@ void SimController::Worker::stepBatch() {
 // --- publication ---
 
 std::shared_ptr<gran::Frame> SimController::Worker::makeFrame(bool reuseDiagnostics) {
-  auto f = std::make_shared<gran::Frame>();
+  // A published frame is immutable; one that only spareFrames still holds (the display, the mailbox, the
+  // exports and every copy let go of it) is nobody's any more and is refilled in place. The acquire fence
+  // pairs with the releasing decrement of the last other holder, so its reads are over before we write.
+  std::shared_ptr<gran::Frame> f;
+  for (auto& spare : spareFrames) {
+    if (spare && spare.use_count() == 1) {
+      std::atomic_thread_fence(std::memory_order_acquire);
+      f = spare;
+      break;
+    }
+  }
+  if (!f) {
+    f = std::make_shared<gran::Frame>();
+    for (auto& spare : spareFrames) {
+      if (!spare) {
+        spare = f;
+        break;
+      }
+    }
+  }
   gran::fillFrame(*sim, *f, reuseDiagnostics && lastPublished ? lastPublished.get() : nullptr);
   f->serial = ++serial;
   f->profile = profile.current();
@@ -440,7 +465,8 @@ void SimController::Worker::publish() {
     if (idle) stepsPerSecond = 0;
     stepsAtLastFrame = sim->stepCount();
     lastFrame = t;
-    const bool reuse = kPacing.reuseDiagnostics(idle, commandSinceFrame, t - lastDiagnostics);
+    const bool reuse = kPacing.reuseDiagnostics(idle, commandSinceFrame, t - lastDiagnostics,
+                                                static_cast<std::size_t>(sim->mobileCount()));
     if (!reuse) lastDiagnostics = t;
     std::shared_ptr<const gran::Frame> f = makeFrame(reuse);
     lastPublished = f;

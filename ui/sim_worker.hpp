@@ -4,6 +4,7 @@
 // sim_controller.cpp and sim_worker.cpp.
 #pragma once
 
+#include <array>
 #include <chrono>
 #include <functional>
 #include <memory>
@@ -49,6 +50,9 @@ struct SimController::Worker {
   bool sideDirty = true;          // ... since the last SideData
   bool commandSinceFrame = true;  // a command was applied since the last frame: recompute its diagnostics
   std::shared_ptr<const gran::Frame> lastPublished;  // diagnostics and bed are reused from it (same run only)
+  /// Frames built before, refilled once nobody else holds them (makeFrame): at N = 1,000,000 a frame is 32 MB,
+  /// and fresh memory costs the simulation thread its page faults every frame.
+  std::array<std::shared_ptr<gran::Frame>, 4> spareFrames;
   Clock::time_point lastDiagnostics;
   /// cmd::SetObserver's function as a sampler: it runs at the steps it asks for; an exception it throws
   /// stops it (reported as a failed command), never the run.

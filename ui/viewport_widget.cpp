@@ -280,7 +280,10 @@ void ViewportWidget::paintGL() {
       t.cx, t.cz, t.scale, t.tilt, sz.width(), sz.height(), m_options.ghosts ? 1.0 : 0.0, dots ? 1.0 : 0.0};
   if (m_cullDirty || cullKey != m_cullKey) {
     auto t0 = Clock::now();
-    cullToView(m_instances.disks, v0, v1, w0, w1, L, m_options.ghosts, m_visible, m_ghostVisible);
+    if (dots)  // the dots skip what is off the image themselves: no copy of the disks in view
+      cullGhostsToView(m_instances.disks, v0, v1, w0, w1, L, m_options.ghosts, m_ghostVisible);
+    else
+      cullToView(m_instances.disks, v0, v1, w0, w1, L, m_options.ghosts, m_visible, m_ghostVisible);
     if (dots) {
       if (m_dots.size() != pxDraw) m_dots = QImage(pxDraw, QImage::Format_RGBA8888_Premultiplied);
       m_dots.fill(QColor(bg.red(), bg.green(), bg.blue()));
@@ -290,7 +293,7 @@ void ViewportWidget::paintGL() {
         if (off != 0.f) rasterizeDots(m_dots, m_bed, t, dprDraw, float(kGhostAlpha), off, dc);
       rasterizeDots(m_dots, m_ghostVisible, t, dprDraw, float(kGhostAlpha), 0.f, dc);
       rasterizeDots(m_dots, m_bed, t, dprDraw, 1.f, 0.f, dc);
-      rasterizeDots(m_dots, m_visible, t, dprDraw, 1.f, 0.f, dc);
+      rasterizeDots(m_dots, m_instances.disks, t, dprDraw, 1.f, 0.f, dc);
     }
     m_timings.instances += secondsSince(t0);
     if (!dots) {

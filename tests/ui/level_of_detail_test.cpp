@@ -83,8 +83,13 @@ private slots:
     QVERIFY(hasX(ghost, 100.5f));  // the disk at 0.5 seen again right of the seam at L
     QVERIFY(hasX(ghost, -0.5f));   // the disk at 99.5 seen again left of the seam at 0
     QVERIFY(!hasX(ghost, 150.f) && !hasX(ghost, -50.f));
+    // The dots level culls the ghosts only: the same ghost list.
+    std::vector<DiskInstance> ghostOnly{disk(7, 7)};
+    QCOMPARE(int(cullGhostsToView(row, -5, 105, -10, 10, L, true, ghostOnly)), 2);
+    QVERIFY(hasX(ghostOnly, 100.5f) && hasX(ghostOnly, -0.5f) && !hasX(ghostOnly, 7));
     cullToView(row, -5, 105, -10, 10, L, false, main, ghost);  // ghosts off
     QCOMPARE(int(ghost.size()), 0);
+    QCOMPARE(int(cullGhostsToView(row, -5, 105, -10, 10, L, false, ghostOnly)), 0);
   }
 
   void dotsLandWhereTheDisksAre() {
@@ -124,6 +129,49 @@ private slots:
     // Wrong image format: nothing drawn (never writes through a mismatched layout).
     QImage argb(10, 10, QImage::Format_ARGB32);
     QCOMPARE(int(rasterizeDots(argb, {d}, t, 1.0, 1.f)), 0);
+  }
+
+  void subPixelDotsAddUp() {
+    // The whole chute in view at N = 1,000,000: hundreds of disks share a pixel, each covering 1/4,000 of it.
+    // Their areas add up (packed disks do not overlap); one 8-bit blend per disk would leave the pixel white.
+    ViewTransform t;
+    t.cx = 0;
+    t.cz = 0;
+    t.scale = 10;                                            // 10 px per metre
+    const float r = float(std::sqrt(2.5e-4 / M_PI) / 10.0);  // pi r_px^2 = 2.5e-4 px^2
+    auto pile = [&](int count, std::uint32_t fill) {
+      std::vector<DiskInstance> v(std::size_t(count), disk(0.01f, 0.01f, r));  // all inside pixel (50, 29)
+      for (auto& d : v) d.fill = fill;
+      return v;
+    };
+    QImage img(100, 60, QImage::Format_RGBA8888_Premultiplied);
+    img.fill(Qt::white);
+    QCOMPARE(int(rasterizeDots(img, pile(2000, rgba(0, 0, 0)), t, 1.0, 1.f)), 2000);  // covered 0.5 in all
+    QVERIFY2(std::abs(img.pixelColor(50, 29).red() - 128) <= 2,
+             qPrintable(QString::number(img.pixelColor(50, 29).red())));
+    QCOMPARE(img.pixelColor(51, 29), QColor(Qt::white));
+    QCOMPARE(img.pixelColor(50, 30), QColor(Qt::white));
+    // Opacity scales the coverage; more disks than the pixel holds saturate at the disks' colour.
+    img.fill(Qt::white);
+    rasterizeDots(img, pile(2000, rgba(0, 0, 0)), t, 1.0, 0.5f);
+    QVERIFY2(std::abs(img.pixelColor(50, 29).red() - 191) <= 2,
+             qPrintable(QString::number(img.pixelColor(50, 29).red())));
+    img.fill(Qt::white);
+    rasterizeDots(img, pile(8000, rgba(0, 0, 0)), t, 1.0, 1.f);
+    QCOMPARE(img.pixelColor(50, 29), QColor(Qt::black));
+    // Colours mix by coverage: a quarter red and a quarter blue over white.
+    img.fill(Qt::white);
+    std::vector<DiskInstance> mixed = pile(1000, rgba(255, 0, 0));
+    const std::vector<DiskInstance> blue = pile(1000, rgba(0, 0, 255));
+    mixed.insert(mixed.end(), blue.begin(), blue.end());
+    rasterizeDots(img, mixed, t, 1.0, 1.f);
+    const QColor m = img.pixelColor(50, 29);
+    QVERIFY2(std::abs(m.red() - 191) <= 2 && std::abs(m.green() - 128) <= 2 && std::abs(m.blue() - 191) <= 2,
+             qPrintable(m.name()));
+    // The sums are cleared after each call: a second call on a fresh image starts from nothing.
+    img.fill(Qt::white);
+    rasterizeDots(img, {}, t, 1.0, 1.f);
+    QCOMPARE(img.pixelColor(50, 29), QColor(Qt::white));
   }
 
   void overlayStrips() {
@@ -169,6 +217,11 @@ private slots:
     QVERIFY(!p.reuseDiagnostics(false, false, 300ms));
     QVERIFY(!p.reuseDiagnostics(true, false, 100ms));
     QVERIFY(!p.reuseDiagnostics(false, true, 100ms));
+    // A huge run refreshes them once a second.
+    QVERIFY(p.reuseDiagnostics(false, false, 900ms, p.hugeN));
+    QVERIFY(!p.reuseDiagnostics(false, false, 1100ms, p.hugeN));
+    QVERIFY(!p.reuseDiagnostics(false, false, 300ms, p.hugeN - 1));
+    QVERIFY(!p.reuseDiagnostics(true, false, 100ms, p.hugeN));
   }
 };
 
