@@ -12,6 +12,7 @@
 #include <optional>
 
 #include "gran/io/presets.hpp"
+#include "gran/study/bagnold.hpp"
 #include "gran/study/recorder.hpp"
 #include "gran/study/reproduce.hpp"
 #include "py_convert.hpp"
@@ -178,9 +179,50 @@ py::dict reproduceFigure(int number, bool quick, double timeScale, std::optional
   return out;
 }
 
+// physics.md §4 case 17's test on a profile from Simulation.profile() (a DataFrame, or the dict of
+// as_frame=False): the engine's bagnoldFit, the one the C++ tests check.
+py::dict bagnoldFitDict(const py::object& profile, double radius, double minR2, double maxSpread) {
+  if (!std::isfinite(radius) || radius <= 0)
+    throw gran::ValidationError("radius = " + std::to_string(radius) + " is out of range: allowed > 0 [m]");
+  const bool frame = py::hasattr(profile, "attrs");
+  const py::object meta = frame ? profile.attr("attrs") : profile;
+  auto column = [&](const char* key) {
+    py::object c = profile[py::str(key)];
+    if (frame) c = c.attr("to_numpy")();
+    return c.cast<std::vector<double>>();
+  };
+  gran::HeightProfile p;
+  p.binWidth = meta[py::str("bin_width")].cast<double>();
+  p.h = column("h");
+  p.density = column("density");
+  p.vx = column("vx");
+  p.count = column("count");
+  if (p.density.size() != p.h.size() || p.vx.size() != p.h.size() || p.count.size() != p.h.size())
+    throw gran::ValidationError("profile: the columns h, density, vx and count differ in length");
+  const repro::BagnoldFit f = repro::bagnoldFit(p, radius, minR2, maxSpread);
+  py::dict d;
+  d["bulk_density"] = f.bulkDensity;
+  d["surface"] = f.surface;
+  d["amplitude"] = f.amplitude;
+  d["r2"] = f.r2;
+  d["density_spread"] = f.densitySpread;
+  d["bins"] = f.bins;
+  d["bagnold"] = f.bagnold;
+  d["flat"] = f.flat;
+  d["reason"] = f.reason;
+  return d;
+}
+
 }  // namespace
 
 void bindStudy(py::module_& m) {
+  m.def("bagnold_fit", &bagnoldFitDict, py::arg("profile"), py::arg("radius"), py::kw_only(),
+        py::arg("min_r2") = 0.95, py::arg("max_spread") = 0.05,
+        "physics.md §4 case 17 on a height profile from Simulation.profile(): the least-squares fit |v_x| = A "
+        "(H^1.5 - (H - h)^1.5) over the bins 2 R above the base to 2 R below the surface H (the top of the highest "
+        "bin with at least half the bulk density). Returns bulk_density, surface [m], amplitude, r2, "
+        "density_spread (max |density/mean - 1| over those bins), bins, bagnold (r2 >= min_r2), flat "
+        "(density_spread <= max_spread) and reason ('' when a fit was possible). radius: R [m].");
   m.def("presets", &presetList,
         "The named scenarios in menu order: list of dicts with name, title, description and suggested_time [s] "
         "(a full run's simulated time).");

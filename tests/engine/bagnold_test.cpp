@@ -1,13 +1,11 @@
 // SPDX-License-Identifier: MIT
-// physics.md §4 case 17 (issue 12 item 6): the Bagnold test on synthetic profiles (it passes and it fails) and
-// on the non-overdamped preset's steady flow on the rough bed.
+// physics.md §4 case 17 (issue 12 item 6): the Bagnold test on synthetic profiles (it passes and it fails). The
+// case on the model (the non-overdamped preset's steady flows on the rough bed) is a study with its criteria
+// fixed before the runs: docs/reproduction/case17_bagnold.md, scripts/case17_bagnold.py.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "gran/core/observe.hpp"
-#include "gran/core/simulation.hpp"
-#include "gran/io/presets.hpp"
 #include "gran/study/bagnold.hpp"
 
 namespace {
@@ -49,7 +47,7 @@ TEST(Bagnold, ExactProfilePasses) {
 }
 
 TEST(Bagnold, PlugSqrtAndDensityRampFail) {
-  // A sliding plug (uniform v_x, as the bouncy preset's crystal, see below): no shear, nothing explained.
+  // A sliding plug (uniform v_x, as the bouncy preset's crystal in the study): no shear, nothing explained.
   const auto plug = bagnoldFit(synthetic([](double) { return 2.7; }, flat), kR);
   EXPECT_FALSE(plug.bagnold);
   EXPECT_LT(plug.r2, 0.0);
@@ -67,27 +65,4 @@ TEST(Bagnold, PlugSqrtAndDensityRampFail) {
   // Bagnold shape over 2 R .. H - 2 R (physics.md §4 case 17 sets the threshold; a note, not a claim).
   const auto lin = bagnoldFit(synthetic([](double h) { return h; }, flat), kR);
   EXPECT_NEAR(lin.r2, 0.969, 1e-3);
-}
-
-// The case itself: the bouncy preset's contact law (physics.md §2.5 item 4) on the rough bed at 12 degrees,
-// 400 disks (16 rows; steady in study (b) of docs/REGIMES.md), profile over t = 60..100 sqrt(R/g) in bins of
-// 1 R. DISABLED: the model does not meet the case. The flow is a crystal sliding as one plug over the bed:
-// every disk in one cluster, v_x = 1.797 sqrt(gR) in every bulk bin to 0.3% (R^2 = -484 against Bagnold), the
-// bulk density off its mean by up to 8% in these bins (the crystal's rows). So do 8-16 degrees at 4-16 rows
-// (study (b)); steeper or thinner layers accelerate. Run it with --gtest_also_run_disabled_tests (about 10 s of
-// CPU).
-TEST(ValidationCase17, DISABLED_BouncyRoughBedSteadyFlowIsBagnold) {
-  SimParams p = preset("steady-rough");
-  p.n = 400;
-  Simulation sim(p);
-  ASSERT_TRUE(sim.step(static_cast<std::int64_t>(std::llround(60.0 / p.dt))).ok);
-  ProfileAccumulator acc(p.radius);
-  for (int k = 0; k < 400; ++k) {
-    ASSERT_TRUE(sim.step(static_cast<std::int64_t>(std::llround(0.1 / p.dt))).ok);
-    acc.add(sim);
-  }
-  const auto f = bagnoldFit(acc.average(), p.radius);
-  EXPECT_TRUE(f.reason.empty()) << f.reason;
-  EXPECT_GE(f.r2, 0.95) << "bins " << f.bins << ", H = " << f.surface << ", A = " << f.amplitude;
-  EXPECT_LE(f.densitySpread, 0.05) << "bulk density " << f.bulkDensity;
 }

@@ -63,3 +63,43 @@ def test_reproduce_figure_6_equals_the_cli(cli, tmp_path):
         for name, v in c["values"].items():
             want = next(x["value"] for x in ref["values"] if x["name"] == name)  # NaN is written as null
             assert (math.isnan(v["value"]) and want is None) or v["value"] == want, (c["id"], name)
+
+
+def _synthetic(v, rho=lambda h: 0.8, H=30.0):
+    # Bins of R/2 up to 40 R (R = 1): disks up to H, v_x = -v(h) (the flow goes toward -x), as bagnold_test.cpp.
+    h = [0.25 + 0.5 * k for k in range(80)]
+    return {
+        "h": h,
+        "density": [rho(x) if x < H else 0.0 for x in h],
+        "vx": [-v(x) if x < H else math.nan for x in h],
+        "count": [5.0 if x < H else 0.0 for x in h],
+        "bin_width": 0.5,
+    }
+
+
+def test_bagnold_fit_passes_and_fails():
+    # physics.md §4 case 17's test, the engine's bagnoldFit: the exact shape passes, a sliding plug fails.
+    exact = chute.bagnold_fit(_synthetic(lambda h: 0.01 * (30.0**1.5 - (30.0 - h) ** 1.5)), 1.0)
+    assert exact["reason"] == "" and exact["bagnold"] and exact["flat"] and exact["bins"] == 52
+    assert exact["r2"] == pytest.approx(1.0, abs=1e-12) and exact["amplitude"] == pytest.approx(0.01, rel=1e-12)
+    plug = chute.bagnold_fit(_synthetic(lambda h: 2.7), 1.0)
+    assert not plug["bagnold"] and plug["r2"] < 0
+    ramp = chute.bagnold_fit(_synthetic(lambda h: 30.0**1.5 - (30.0 - h) ** 1.5, rho=lambda h: 0.9 - h / 150), 1.0)
+    assert ramp["bagnold"] and not ramp["flat"]
+    # The threshold 0.95 also admits a linear profile (R^2 0.969): the spec's, noted in docs/reproduction.
+    assert chute.bagnold_fit(_synthetic(lambda h: h), 1.0)["r2"] == pytest.approx(0.969, abs=1e-3)
+    with pytest.raises(ValueError, match="radius"):
+        chute.bagnold_fit(_synthetic(lambda h: h), 0.0)
+
+
+def test_bagnold_fit_takes_a_simulation_profile():
+    # A real (short) profile as Simulation.profile() returns it, as a DataFrame and as a dict: the same fit.
+    sim = chute.Simulation.from_preset("steady-rough", n=100)
+    sim.run(time=2.0, energy_interval=None)
+    d = sim.copy().profile(window=1.0, bin_width=1.0, as_frame=False)
+    f = chute.bagnold_fit(d, sim.radius)
+    assert f["surface"] > 2 * sim.radius and 0 < f["bulk_density"] < 1
+    pd = pytest.importorskip("pandas")
+    frame = sim.profile(window=1.0, bin_width=1.0, as_frame=True)
+    assert isinstance(frame, pd.DataFrame)
+    assert chute.bagnold_fit(frame, sim.radius) == f

@@ -14,7 +14,8 @@ OSError for a file that cannot be read or written, chute.BlowUpError when the en
 run (the state is rolled back to the last good step), KeyboardInterrupt on Ctrl+C during a run.
 """
 
-from ._chute import BlowUpError, Simulation, __version__, figures, presets, reproduce, sweep
+from ._chute import BlowUpError, Simulation, __version__, bagnold_fit, figures, presets, reproduce, sweep
 from ._files import read_csv, read_sweep
 
-__all__ = ["BlowUpError", "Simulation", "__version__", "figures", "presets", "read_csv", "read_sweep", "reproduce", "sweep"]
+__all__ = ["BlowUpError", "Simulation", "__version__", "bagnold_fit", "figures", "presets", "read_csv", "read_sweep",
+           "reproduce", "sweep"]

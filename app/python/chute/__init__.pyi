@@ -108,6 +108,17 @@ class FigureDict(TypedDict):
     caption: str
     criteria: List[str]
 
+class BagnoldFitDict(TypedDict):
+    bulk_density: float  # median area fraction above 2 R [-]
+    surface: float  # H [m]
+    amplitude: float  # A of |v_x| = A (H^1.5 - (H - h)^1.5)
+    r2: float
+    density_spread: float  # max |density / mean - 1| over the bulk bins [-]
+    bins: int
+    bagnold: bool  # r2 >= min_r2
+    flat: bool  # density_spread <= max_spread
+    reason: str  # "" when a fit was possible
+
 class Simulation:
     """A chute of disks on an inclined bed (Poeschel 1992). Create with from_preset/from_scenario/from_checkpoint."""
 
@@ -203,6 +214,7 @@ class Simulation:
 
 def presets() -> List[PresetInfo]: ...
 def figures() -> List[FigureDict]: ...
+def bagnold_fit(profile: Any, radius: float, *, min_r2: float = 0.95, max_spread: float = 0.05) -> BagnoldFitDict: ...
 def reproduce(figure: int, *, quick: bool = False, time_scale: float = 1.0, dt: Optional[float] = None,
               radius: Optional[float] = None, scheme: Optional[Scheme] = None,
               inertia: Optional[Literal["disk", "sphere"]] = None,
