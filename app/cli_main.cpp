@@ -118,7 +118,7 @@ int main(int argc, char** argv) {
   std::optional<std::string> massOpt;
   app.add_option("--mass", massOpt,
                  "mass M of a disk of radius R [kg]; with --import-lammps the mobile disks' mass: KG, or 'file' for "
-                 "the file's density x 4/3 pi r^3 (default: the scenario's mass)");
+                 "the file's density x 4/3 pi r^3, per disk when the densities differ (default: the scenario's mass)");
   std::optional<double> maxMemory;
   app.add_option("--max-memory", maxMemory,
                  "refuse a run that needs more memory than this [GB] (default: half the RAM)");

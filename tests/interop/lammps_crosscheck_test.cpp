@@ -12,38 +12,14 @@
 #include "gran/io/presets.hpp"
 #include "gran/core/simulation.hpp"
 #include "interop_util.hpp"
+#include "lammps_run.hpp"
 
 namespace {
 
 using gran::ParticleInit;
 using gran::SimParams;
-
-struct Dumped {
-  double fx, fy, tq;
-};
-
-// Runs `run 0` in LAMMPS on the state of `sim` and returns per-atom forces and torques.
-std::map<long long, Dumped> lammpsForces(const gran::Simulation& sim, const std::string& name) {
-  const std::string dir = interop::tempDir(name);
-  gran::LammpsOptions opt;
-  opt.steps = 0;
-  opt.profiles = false;
-  const auto deck = gran::lammpsDeck(sim, opt);
-  interop::spit(dir + "/chute.data", deck.data);
-  std::string input = deck.input;
-  input.replace(input.rfind("run 0"), 5,
-                "dump f all custom 1 forces.dump id fx fy tqz\ndump_modify f format float %.17g\nrun 0");
-  interop::spit(dir + "/in.chute", input);
-  EXPECT_EQ(interop::runLammps(dir), 0) << interop::slurp(dir + "/lmp.out");
-  std::istringstream in(interop::slurp(dir + "/forces.dump"));
-  std::string line;
-  while (std::getline(in, line) && line.rfind("ITEM: ATOMS", 0) != 0) {}
-  std::map<long long, Dumped> out;
-  long long id;
-  Dumped d;
-  while (in >> id >> d.fx >> d.fy >> d.tq) out[id] = d;
-  return out;
-}
+using interop::lammpsForces;
+using interop::lammpsRun;
 
 SimParams twoBody() {
   SimParams p;
@@ -100,33 +76,6 @@ TEST(LammpsCrossCheck, PairForcesAndTorquesAgreeToRoundOff) {
     if (std::string(c.name) == "sliding") EXPECT_DOUBLE_EQ(std::abs(o.ft), p.contact.mu * std::abs(o.fn));
     if (std::string(c.name) == "rolling") EXPECT_LT(std::abs(o.ft), p.contact.mu * std::abs(o.fn));
   }
-}
-
-// Runs LAMMPS on the deck of `sim` for `steps`, then writes every atom's x y vx vy; returns them by id.
-std::map<long long, std::array<double, 4>> lammpsRun(const gran::Simulation& sim, std::int64_t steps,
-                                                     const std::string& name, std::string* log = nullptr) {
-  const std::string dir = interop::tempDir(name);
-  gran::LammpsOptions opt;
-  opt.steps = steps;
-  opt.profiles = false;
-  opt.thermoInterval = 0.05;
-  const auto deck = gran::lammpsDeck(sim, opt);
-  interop::spit(dir + "/chute.data", deck.data);
-  std::string input = deck.input;
-  input.replace(input.find("thermo_style custom step time c_etr v_erot_disc"), 47,
-                "compute com flow com\nthermo_style custom step time c_etr v_erot_disc c_com[2]");
-  input += "write_dump all custom final.dump id x y vx vy modify format float %.17g\n";
-  interop::spit(dir + "/in.chute", input);
-  EXPECT_EQ(interop::runLammps(dir), 0) << interop::slurp(dir + "/lmp.out");
-  if (log) *log = interop::slurp(dir + "/lmp.out");
-  std::istringstream in(interop::slurp(dir + "/final.dump"));
-  std::string line;
-  while (std::getline(in, line) && line.rfind("ITEM: ATOMS", 0) != 0) {}
-  std::map<long long, std::array<double, 4>> out;
-  long long id;
-  std::array<double, 4> v;
-  while (in >> id >> v[0] >> v[1] >> v[2] >> v[3]) out[id] = v;
-  return out;
 }
 
 // Free fall and head-on impacts: three disks stacked exactly above a fixed bed disk fall, hit and settle.
@@ -188,26 +137,11 @@ TEST(LammpsCrossCheck, FlowingChuteAndSettlingPileAgreeInEnsembleObservables) {
     std::string log;
     lammpsRun(start, steps, angleDeg > 0 ? "flow" : "settle", &log);
     std::vector<double> eL, hL;
-    std::istringstream in(log);
-    std::string line;
-    bool table = false;
-    while (std::getline(in, line)) {
-      if (line.rfind("   Step", 0) == 0 || line.rfind("Step", 0) == 0) {
-        table = true;
-        continue;
-      }
-      if (table) {
-        std::istringstream ls(line);
-        long long step;
-        double t, e, er, h;
-        if (!(ls >> step >> t >> e >> er >> h)) {
-          table = false;
-          continue;
-        }
-        if (step > steps / 2 && step % 1000 == 0) {
-          eL.push_back(e);
-          hL.push_back(h);
-        }
+    for (const auto& row : interop::thermoRows(log)) {
+      const auto step = static_cast<long long>(row[0]);
+      if (step > steps / 2 && step % 1000 == 0) {
+        eL.push_back(row[2]);
+        hL.push_back(row[4]);
       }
     }
     ASSERT_EQ(eL.size(), eOurs.size()) << log;

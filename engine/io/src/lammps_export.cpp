@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Our model in LAMMPS terms (physics.md §6): pair granular with hertz (k = k_N / sqrt(R_eff) per type pair),
-// damping velocity (eta = gamma_N M_eff) or mass_velocity (physical bed mass), tangential linear_nohistory
-// with x_gammat = gamma_S / gamma_N and mu; frozen bed; 2D disks with nve/sphere disc.
+// damping velocity (eta = gamma_N M_eff) or mass_velocity (physical bed mass, per-disk masses), tangential
+// linear_nohistory with x_gammat = gamma_S / gamma_N and mu; frozen bed; flat walls as fix wall/gran with the same
+// law; 2D disks with nve/sphere disc (nve/sphere for I = 2/5 m r^2, nve for fixed_rotation).
 #include "gran/io/lammps.hpp"
 
 #include <sys/stat.h>
@@ -12,6 +13,8 @@
 #include <filesystem>
 #include <map>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "gran/core/numeric.hpp"
 #include "gran/core/scenario.hpp"
@@ -23,6 +26,43 @@ namespace gran {
 namespace {
 
 using detail::g17;
+
+// How LAMMPS integrates a disk's spin. atom_style sphere derives the moment of inertia from the atom's mass and
+// radius, so a disk's own inertia (scenario version 2) is expressible only as one of the two built-in factors,
+// or as no rotation at all (fixed_rotation). The order is that of kSpinGroup and kSpinFix.
+enum class SpinKind { Disc, Sphere, Fixed };
+constexpr const char* kSpinGroup[3] = {"spin_disc", "spin_sphere", "norot"};
+constexpr const char* kSpinFix[3] = {"nve/sphere disc", "nve/sphere", "nve"};
+
+SpinKind spinKind(double m, double r, double inertia, std::size_t u) {
+  if (std::isinf(inertia)) return SpinKind::Fixed;  // ParticleData: +inf for fixed_rotation
+  // 1e-12: the inertia comes back as 1/(1/I) from the engine, a few ulps from the rule's product.
+  auto is = [&](double factor) { return std::abs(inertia - factor * m * r * r) <= 1e-12 * inertia; };
+  if (is(0.5)) return SpinKind::Disc;
+  if (is(0.4)) return SpinKind::Sphere;
+  throw ValidationError("lammps export: mobile disk " + std::to_string(u) + " has the moment of inertia " +
+                        g17(inertia) + " kg m^2, which LAMMPS cannot hold: atom_style sphere derives I from mass " +
+                        "and radius, as m r^2/2 (" + g17(0.5 * m * r * r) + ", fix nve/sphere disc) or 2/5 m r^2 (" +
+                        g17(0.4 * m * r * r) + ", fix nve/sphere); allowed: one of those, or fixed_rotation");
+}
+
+// "group NAME id a:b c ..." for LAMMPS ids in increasing order, runs written as ranges, 32 entries per line (a
+// repeated group command adds to the group).
+std::string idGroup(const char* name, const std::vector<std::int64_t>& ids) {
+  std::string out;
+  std::size_t k = 0;
+  while (k < ids.size()) {
+    out += std::string("group ") + name + " id";
+    for (int entries = 0; entries < 32 && k < ids.size(); ++entries) {
+      std::size_t e = k;
+      while (e + 1 < ids.size() && ids[e + 1] == ids[e] + 1) ++e;
+      out += " " + std::to_string(ids[k]) + (e > k ? ":" + std::to_string(ids[e]) : std::string());
+      k = e + 1;
+    }
+    out += "\n";
+  }
+  return out;
+}
 
 }  // namespace
 
@@ -38,19 +78,24 @@ LammpsDeck lammpsDeck(const Simulation& sim, const LammpsOptions& opt) {
       throw ValidationError(
           "lammps export: mobile disks of different radii are not supported (per-type "
           "coefficients assume one mobile radius)");
-  // Scenario version 2's walls and per-disk bodies have no counterpart in the deck written here (fix wall/gran
-  // and per-atom inertia would be new mappings, untested against chute): refused, never exported wrongly.
-  if (!p.walls.empty()) throw ValidationError("lammps export: walls are not supported (the deck has no fix wall/gran)");
-  if (!sim.bodiesByRule())
-    throw ValidationError(
-        "lammps export: disks with their own mass, inertia or fixed_rotation are not supported (the deck gives "
-        "every mobile disk the scenario's mass and the disk inertia)");
   // LAMMPS's run command takes at most 2^31 - 1 steps (and its intervals are 32-bit as well).
   constexpr std::int64_t kMaxRun = 2147483647;
   if (opt.steps < 0 || opt.steps > kMaxRun)
     throw ValidationError("lammps export: steps = " + std::to_string(opt.steps) + " is out of range: allowed [0, " +
                           std::to_string(kMaxRun) + "] (LAMMPS's run command)");
-  const double mass = p.mass * (r / p.radius) * (r / p.radius);
+  // Each disk's own body (scenario version 2): the mass goes into its per-atom density, the spin into the
+  // integrator of its group (spinKind refuses an inertia LAMMPS cannot hold).
+  std::vector<SpinKind> spin(n);
+  std::vector<std::int64_t> byKind[3];
+  bool uniformMass = true;
+  for (std::size_t i = 0; i < n; ++i) {
+    spin[i] = spinKind(d.mass[i], r, d.inertia[i], i);
+    byKind[static_cast<int>(spin[i])].push_back(static_cast<std::int64_t>(i) + 1);  // LAMMPS ids start at 1
+    uniformMass = uniformMass && d.mass[i] == d.mass[0];
+  }
+  int kinds = 0;
+  for (const auto& ids : byKind) kinds += ids.empty() ? 0 : 1;
+  const double mass = d.mass[0];
   // Fixed disks: one LAMMPS type per distinct radius (types 2, 3, ...).
   std::map<double, int> fixedType;
   for (const auto& f : fixed)
@@ -68,7 +113,8 @@ LammpsDeck lammpsDeck(const Simulation& sim, const LammpsOptions& opt) {
   }
   // read_data converts an atom_style sphere density to a mass with the sphere volume 4/3 pi r^3, also in 2D
   // (checked: with m/(pi r^2) LAMMPS's kinetic energy came out 4r/3 times ours).
-  const double rhoMobile = mass / (4.0 / 3.0 * M_PI * r * r * r);
+  const double sphereVolume = 4.0 / 3.0 * M_PI * r * r * r;
+  const double rhoMobile = mass / sphereVolume;
 
   LammpsDeck deck;
   std::ostringstream data;
@@ -81,8 +127,10 @@ LammpsDeck lammpsDeck(const Simulation& sim, const LammpsOptions& opt) {
        << g17(-0.5 * r) << " " << g17(0.5 * r) << " zlo zhi\n\n";
   data << "Atoms # sphere\n\n";
   std::int64_t id = 1;
-  for (std::size_t i = 0; i < n; ++i)
-    data << id++ << " 1 " << g17(2 * r) << " " << g17(rhoMobile) << " " << g17(d.x[i]) << " " << g17(d.z[i]) << " 0\n";
+  for (std::size_t i = 0; i < n; ++i) {
+    const double rho = uniformMass ? rhoMobile : d.mass[i] / sphereVolume;
+    data << id++ << " 1 " << g17(2 * r) << " " << g17(rho) << " " << g17(d.x[i]) << " " << g17(d.z[i]) << " 0\n";
+  }
   for (const auto& f : fixed)
     data << id++ << " " << fixedType[f.radius] << " " << g17(2 * f.radius) << " " << g17(rhoMobile) << " " << g17(f.x)
          << " " << g17(f.z) << " 0\n";
@@ -97,6 +145,10 @@ LammpsDeck lammpsDeck(const Simulation& sim, const LammpsOptions& opt) {
   const auto& cp = p.contact;
   const bool physical = cp.bedMass == BedMassRule::Physical;
   const double meffFF = 0.5 * mass;
+  const double xgt = cp.gammaN > 0 ? cp.gammaS / cp.gammaN : 0.0;
+  // Against a frozen atom (fix freeze) or a wall, LAMMPS's mass_velocity takes m_eff = m_i, so eta_n0 =
+  // gamma_N / 2 gives the paper's M_eff = m_i / 2 and gamma_N the physical m_i (physics.md §1.3), disk by disk.
+  const double etaFixedPerMass = physical ? cp.gammaN : 0.5 * cp.gammaN;
   std::ostringstream in;
   in << "# LAMMPS input generated by " << programId() << " from step " << sim.stepCount() << "\n"
      << "# Model: Poeschel 1992 as in docs/MODEL.md; LAMMPS differences are listed in NOTES.txt.\n"
@@ -109,15 +161,19 @@ LammpsDeck lammpsDeck(const Simulation& sim, const LammpsOptions& opt) {
     for (const auto& [rad, t] : fixedType) in << " " << t;
     in << "\n";
   }
+  if (kinds > 1)
+    for (int k = 0; k < 3; ++k) in << idGroup(kSpinGroup[k], byKind[k]);
   in << "pair_style granular\n";
   auto coeff = [&](int ta, int tb, double ra, double rb) {
     const double reff = ra * rb / (ra + rb);
     // LAMMPS hertz: F = k sqrt(R_eff) delta^1.5, so k = k_N / sqrt(R_eff) gives k_N xi^1.5.
     const double k = cp.kN / std::sqrt(reff);
     const bool bed = tb >= 2;
-    const double xgt = cp.gammaN > 0 ? cp.gammaS / cp.gammaN : 0.0;
     in << "pair_coeff " << ta << " " << tb << " hertz " << g17(k) << " ";
-    if (bed && physical)  // mass_velocity with a frozen partner uses m_eff = m_i: the physical rule
+    if (bed && (physical || !uniformMass))  // mass_velocity with a frozen partner: m_eff = m_i
+      in << g17(etaFixedPerMass) << " tangential linear_nohistory " << g17(xgt) << " " << g17(cp.mu)
+         << " damping mass_velocity";
+    else if (!uniformMass)  // m_eff = m_i m_j / (m_i + m_j), chute's reduced mass
       in << g17(cp.gammaN) << " tangential linear_nohistory " << g17(xgt) << " " << g17(cp.mu)
          << " damping mass_velocity";
     else
@@ -142,14 +198,43 @@ LammpsDeck lammpsDeck(const Simulation& sim, const LammpsOptions& opt) {
   in << "fix grav flow gravity " << g17(p.gravity) << " vector " << g17(-std::sin(a)) << " " << g17(-std::cos(a))
      << " 0\n";
   if (!fixed.empty()) in << "fix frz bed freeze\n";
-  in << "fix integ flow nve/sphere disc\nfix twod all enforce2d\n";
+  // Walls (scenario version 2): a line z = z_w of our frame is the plane y = z_w of the deck. fix wall/gran
+  // with the pair's law: R_eff = r against a plane, so k = k_N / sqrt(r); m_eff = m_i as against the bed.
+  for (std::size_t k = 0; k < p.walls.size(); ++k) {
+    const WallParams& w = p.walls[k];
+    in << "fix wall" << k + 1 << " flow wall/gran granular hertz " << g17(cp.kN / std::sqrt(r)) << " "
+       << g17(etaFixedPerMass) << " tangential linear_nohistory " << g17(xgt) << " " << g17(cp.mu)
+       << " damping mass_velocity" << (cp.clampNormal ? " limit_damping" : "") << " yplane "
+       << (w.normal > 0 ? g17(w.z) + " NULL" : "NULL " + g17(w.z)) << "\n";
+  }
+  if (kinds == 1) {
+    in << "fix integ flow " << kSpinFix[static_cast<int>(spin[0])] << "\n";
+  } else {
+    for (int k = 0; k < 3; ++k)
+      if (!byKind[k].empty()) in << "fix integ_" << kSpinGroup[k] << " " << kSpinGroup[k] << " " << kSpinFix[k] << "\n";
+  }
+  in << "fix twod all enforce2d\n";
   in << "timestep " << g17(p.dt) << "\n";
-  // compute erotate/sphere assumes I = 2/5 m r^2; nve/sphere disc integrates I = 1/2 m r^2: rescale by 5/4.
-  in << "compute etr flow ke\ncompute erot flow erotate/sphere\nvariable erot_disc equal c_erot*1.25\n";
+  // compute erotate/sphere assumes I = 2/5 m r^2; nve/sphere disc integrates I = 1/2 m r^2: rescaled by 5/4.
+  // Disks of fixed rotation never spin (E_rot = 0).
+  in << "compute etr flow ke\n";
+  const bool disc = !byKind[0].empty(), sphere = !byKind[1].empty();
+  if (kinds == 1 && disc)
+    in << "compute erot flow erotate/sphere\nvariable erot equal c_erot*1.25\n";
+  else if (kinds == 1 && sphere)
+    in << "compute erot flow erotate/sphere\nvariable erot equal c_erot\n";
+  else if (!disc && !sphere)
+    in << "variable erot equal 0\n";
+  else {
+    if (disc) in << "compute erot_disc spin_disc erotate/sphere\n";
+    if (sphere) in << "compute erot_sphere spin_sphere erotate/sphere\n";
+    in << "variable erot equal " << (disc ? "c_erot_disc*1.25" : "") << (disc && sphere ? "+" : "")
+       << (sphere ? "c_erot_sphere" : "") << "\n";
+  }
   // At most one thermo line per run length (LAMMPS takes a 32-bit interval).
   const double wanted = std::min(opt.thermoInterval / p.dt, static_cast<double>(std::max<std::int64_t>(1, opt.steps)));
   const auto thermoEvery = clampedRound(wanted, 1, kMaxRun);
-  in << "thermo_style custom step time c_etr v_erot_disc\nthermo_modify norm no\nthermo " << thermoEvery << "\n";
+  in << "thermo_style custom step time c_etr v_erot\nthermo_modify norm no\nthermo " << thermoEvery << "\n";
   if (opt.profiles) {
     // Clamped in double before any conversion (issue 11): nevery x nrepeat must fit LAMMPS's 32-bit interval.
     const auto nevery = clampedRound(p.profile.sampleInterval / p.dt, 1, kMaxRun);
@@ -173,21 +258,37 @@ LammpsDeck lammpsDeck(const Simulation& sim, const LammpsOptions& opt) {
   deck.notes = {
       std::string("Integrator: LAMMPS uses velocity Verlet (fix nve/sphere); this state came from the ") +
           toString(p.scheme) + " scheme. Gear predictor-corrector cannot be expressed in LAMMPS.",
-      "Torque lever arm: LAMMPS applies the tangential force at r - delta/2 but computes the tangential contact "
-      "velocity with the full radii; chute uses one lever arm in both (lever_arm = " +
+      "Torque lever arm: between disks LAMMPS applies the tangential force at r - delta/2 but computes the "
+      "tangential contact velocity with the full radii; chute uses one lever arm in both (lever_arm = " +
           std::string(toString(cp.leverArm)) + "), an O(delta/R) difference in torques.",
-      "Moment of inertia: nve/sphere disc uses I = m r^2/2 (chute inertia = " + std::string(toString(p.inertia)) +
-          (p.inertia == Inertia::Sphere ? "; the sphere value cannot be set in LAMMPS 2D)." : ")."),
+      "Moment of inertia: atom_style sphere derives it from each atom's mass and radius: fix nve/sphere disc "
+      "integrates I = m r^2/2, fix nve/sphere I = 2/5 m r^2 (also in 2D), and disks with fixed_rotation are "
+      "integrated by fix nve (translation only, the spin stays 0). Each disk here has chute's own inertia (chute "
+      "inertia rule = " +
+          std::string(toString(p.inertia)) + (sim.bodiesByRule() ? ")." : ", with per-disk bodies)."),
       "Effective mass against the bed: " +
-          std::string(physical ? "damping mass_velocity with the frozen bed gives m_eff = m (physical)."
-                               : "damping velocity with eta = gamma_N M/2 reproduces the paper's M_eff = M/2."),
+          std::string(physical      ? "damping mass_velocity with the frozen bed gives m_eff = m (physical)."
+                      : uniformMass ? "damping velocity with eta = gamma_N M/2 reproduces the paper's M_eff = M/2."
+                                    : "damping mass_velocity with eta_n0 = gamma_N/2 and the frozen bed (m_eff = m_i) "
+                                      "reproduces the paper's M_eff = m_i/2 disk by disk."),
       "Profiles: fix ave/chunk bins disks by their centre; chute's density is the exact area fraction.",
-      "Rotational energy: compute erotate/sphere assumes I = 2/5 m r^2; the thermo column v_erot_disc rescales it "
-      "by 5/4 to the disc inertia that nve/sphere disc integrates.",
-      "Mass: read_data turns the density into a mass with the sphere volume 4/3 pi r^3 even in 2D; the data file's "
-      "densities are chosen so that each disk has chute's mass.",
+      "Rotational energy: compute erotate/sphere assumes I = 2/5 m r^2; the thermo column v_erot rescales the disks "
+      "integrated with the disc inertia by 5/4.",
+      std::string("Mass: read_data turns the density into a mass with the sphere volume 4/3 pi r^3 even in 2D; the "
+                  "data file's densities are chosen so that each disk has chute's mass") +
+          (uniformMass ? "." : " (per atom: the disks' masses differ)."),
       "Cluster detection (the paper's block rule) has no LAMMPS equivalent; analyse dumps with chute instead.",
   };
+  if (!uniformMass)
+    deck.notes.push_back(
+        "Disks of different masses: damping mass_velocity (eta_n0 = gamma_N) gives m_eff = m_i m_j/(m_i + m_j) "
+        "between disks, chute's reduced mass.");
+  if (!p.walls.empty())
+    deck.notes.push_back(
+        "Walls: fix wall/gran granular with the same law (k = k_N/sqrt(r), damping mass_velocity with m_eff = m_i, "
+        "linear_nohistory). LAMMPS 29 Sep 2021 uses the full radius in both the tangential velocity and the torque "
+        "at a wall, which is chute's lever_arm = radius" +
+        std::string(cp.leverArm == LeverArm::Radius ? "." : "; chute's contact_point lever differs by O(xi/R)."));
   if (cp.rotation == RotationConvention::PaperLiteral)
     deck.notes.push_back("rotation = paper_literal has no LAMMPS equivalent: the deck uses the sum convention.");
   return deck;

@@ -372,17 +372,29 @@ LammpsImport importLammpsData(const std::string& path, const SimParams& base, in
   switch (massRule.rule) {
     case LammpsMass::Rule::Scenario: p.mass = base.mass; break;
     case LammpsMass::Rule::Value: p.mass = massRule.value; break;
-    case LammpsMass::Rule::File:
-      if (!uniformRho)
-        throw ValidationError(path + ": --mass file: the mobile atoms have different densities (one mass is needed)");
-      p.mass = fileMass;
-      break;
+    case LammpsMass::Rule::File: p.mass = fileMass; break;
   }
   p.length = xhi - xlo;
   p.bed.enabled = false;  // the file's fixed atoms are the bed
-  for (const auto& [id, a] : byId)
-    p.particles.push_back({a.x - xlo, a.y, a.type == mobileType ? a.vx : 0.0, a.type == mobileType ? a.vy : 0.0,
-                           a.type == mobileType ? a.w : 0.0, 0.5 * a.d, a.type != mobileType});
+  int ownMass = 0;
+  for (const auto& [id, a] : byId) {
+    const bool mobile = a.type == mobileType;
+    ParticleInit q;
+    q.x = a.x - xlo;
+    q.z = a.y;
+    q.vx = mobile ? a.vx : 0.0;
+    q.vz = mobile ? a.vy : 0.0;
+    q.omega = mobile ? a.w : 0.0;
+    q.radius = 0.5 * a.d;
+    q.fixed = !mobile;
+    // --mass file with mixed densities (e.g. a deck exported with per-disk masses): each such disk keeps its
+    // own mass (scenario version 2); its inertia follows the scenario's rule with that mass, as in LAMMPS.
+    if (massRule.rule == LammpsMass::Rule::File && mobile && a.rho != rho) {
+      q.mass = a.rho * 4.0 / 3.0 * M_PI * r * r * r;
+      ++ownMass;
+    }
+    p.particles.push_back(q);
+  }
   try {
     p.validate();
   } catch (const ValidationError& e) {
@@ -392,7 +404,9 @@ LammpsImport importLammpsData(const std::string& path, const SimParams& base, in
   const char* source = massRule.rule == LammpsMass::Rule::Scenario ? "the scenario's mass"
                        : massRule.rule == LammpsMass::Rule::Value  ? "--mass"
                                                                    : "the file's density x 4/3 pi r^3 (as LAMMPS)";
-  out.notes.push_back("mass " + g17(p.mass) + " kg per mobile disk from " + std::string(source));
+  out.notes.push_back(
+      "mass " + g17(p.mass) + " kg per mobile disk from " + std::string(source) +
+      (ownMass > 0 ? " (" + std::to_string(ownMass) + " disks of other densities: their own masses)" : std::string()));
   if (massRule.rule != LammpsMass::Rule::File && (!uniformRho || std::abs(fileMass - p.mass) > 1e-9 * p.mass))
     out.warnings.push_back(path + ": the file's densities give " +
                            (uniformRho ? g17(fileMass) + " kg per mobile disk" : std::string("different masses")) +

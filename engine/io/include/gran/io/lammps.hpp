@@ -25,9 +25,11 @@ struct LammpsDeck {
   std::vector<std::string> notes;  ///< where LAMMPS cannot express our model exactly
 };
 
-/// Builds the deck from the current state (positions, velocities, spins; the bed as frozen type-2 disks).
-/// Throws ValidationError for what LAMMPS's pair granular cannot express here (mobile disks of different
-/// radii; per-type coefficients assume one mobile radius).
+/// Builds the deck from the current state (positions, velocities, spins; the bed as frozen type-2 disks; walls
+/// as fix wall/gran; each disk's own mass as its density, its spin by the integrator of its group).
+/// Throws ValidationError for what LAMMPS cannot express here: mobile disks of different radii (per-type
+/// coefficients assume one mobile radius), a disk's moment of inertia other than m r^2/2, 2/5 m r^2 or
+/// fixed_rotation (atom_style sphere derives I from mass and radius).
 LammpsDeck lammpsDeck(const Simulation& sim, const LammpsOptions& opt);
 /// Writes in.chute, chute.data, run.sh (executable) and NOTES.txt into `dir` (created), atomically.
 void writeLammpsDeck(const Simulation& sim, const LammpsOptions& opt, const std::string& dir);

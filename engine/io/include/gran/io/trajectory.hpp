@@ -59,7 +59,7 @@ struct LammpsImport {
 struct LammpsMass {
   enum class Rule {
     Scenario,  ///< the scenario's "mass" (default)
-    File,      ///< density x 4/3 pi r^3, as LAMMPS read_data does
+    File,      ///< density x 4/3 pi r^3, as LAMMPS read_data does (per disk when the densities differ)
     Value      ///< `value` [kg]
   } rule = Rule::Scenario;
   double value = 0;
