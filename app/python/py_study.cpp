@@ -216,8 +216,8 @@ py::dict bagnoldFitDict(const py::object& profile, double radius, double minR2, 
 }  // namespace
 
 void bindStudy(py::module_& m) {
-  m.def("bagnold_fit", &bagnoldFitDict, py::arg("profile"), py::arg("radius"), py::kw_only(),
-        py::arg("min_r2") = 0.95, py::arg("max_spread") = 0.05,
+  m.def("bagnold_fit", &bagnoldFitDict, py::arg("profile"), py::arg("radius"), py::kw_only(), py::arg("min_r2") = 0.95,
+        py::arg("max_spread") = 0.05,
         "physics.md §4 case 17 on a height profile from Simulation.profile(): the least-squares fit |v_x| = A "
         "(H^1.5 - (H - h)^1.5) over the bins 2 R above the base to 2 R below the surface H (the top of the highest "
         "bin with at least half the bulk density). Returns bulk_density, surface [m], amplitude, r2, "
