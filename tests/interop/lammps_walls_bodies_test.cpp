@@ -154,7 +154,7 @@ TEST(LammpsWallsBodies, PairForcesWithOwnMassesAgreeToRoundOff) {
 // F_N = m g exactly, the contact slides (F_t = mu m g, constant), so v_x = v0 - mu g t and
 // omega = omega0 - r mu m g t / I hold exactly until the slip ends (t* = r omega0/(3 mu g) = 0.68 s for the
 // disc, 0.58 s for the sphere factor; the fixed-rotation disk slides until v_x ~ 0.03 m/s at 2.0 s). Velocity
-// Verlet is exact for constant forces. One deck holds a disc inertia, a 2/5 inertia and a fixed_rotation disk,
+// Verlet is exact for constant forces. One deck holds two disc inertias, a 2/5 inertia and a fixed_rotation disk,
 // each of its own mass, so the three integrator groups and the per-atom densities run together; its data file
 // comes back through the importer with the same masses.
 TEST(LammpsWallsBodies, DisksSlidingOnAWallFollowTheAnalyticMotion) {
@@ -164,15 +164,17 @@ TEST(LammpsWallsBodies, DisksSlidingOnAWallFollowTheAnalyticMotion) {
   p.dt = 5e-5;
   p.walls = {{0, 1}};
   const double g = p.gravity, mu = p.contact.mu, w0 = 0.5, v2 = 4.0;
-  const std::vector<double> mass = {3.0, 0.7, 1.6}, factor = {0.5, 0.4, 0.0};
+  // Two disc inertias (LAMMPS ids 1:2, a range in the group command), a 2/5 inertia, a fixed_rotation disk.
+  const std::vector<double> mass = {3.0, 2.2, 0.7, 1.6}, factor = {0.5, 0.5, 0.4, 0.0}, x0 = {200, 500, 800, 1400};
   auto eqOverlap = [&](double m) { return std::pow(m * g / p.contact.kN, 2.0 / 3.0); };
-  ParticleInit a = disk(200, R - eqOverlap(mass[0]), 0, 0, w0, mass[0]);
-  a.inertia = 0.5 * mass[0] * R * R;
-  ParticleInit b = disk(800, R - eqOverlap(mass[1]), 0, 0, w0, mass[1]);
-  b.inertia = 0.4 * mass[1] * R * R;
-  ParticleInit c = disk(1400, R - eqOverlap(mass[2]), v2, 0, 0, mass[2]);
-  c.fixedRotation = true;
-  p.particles = {a, b, c};
+  p.particles.clear();
+  for (std::size_t i = 0; i < mass.size(); ++i) {
+    const bool spins = factor[i] > 0;
+    ParticleInit q = disk(x0[i], R - eqOverlap(mass[i]), spins ? 0.0 : v2, 0, spins ? w0 : 0.0, mass[i]);
+    if (spins) q.inertia = factor[i] * mass[i] * R * R;
+    q.fixedRotation = !spins;
+    p.particles.push_back(q);
+  }
   gran::Simulation sim(p);
   const gran::Simulation start = sim;
   const std::int64_t steps = 8000;  // 0.4 s
@@ -180,10 +182,10 @@ TEST(LammpsWallsBodies, DisksSlidingOnAWallFollowTheAnalyticMotion) {
   ASSERT_TRUE(sim.step(steps).ok);
   std::string log, dir;
   const auto lmp = interop::lammpsRun(start, steps, "wall_sliding", &log, &dir);
-  ASSERT_EQ(lmp.size(), 3u) << log;
+  ASSERT_EQ(lmp.size(), mass.size()) << log;
   const auto d = sim.particles();
-  for (std::size_t i = 0; i < 3; ++i) {
-    const double v0 = i == 2 ? v2 : 0.0;
+  for (std::size_t i = 0; i < mass.size(); ++i) {
+    const double v0 = factor[i] > 0 ? 0.0 : v2;
     // The slip is backwards for the spinning disks (the contact point moves at +r omega) and forwards for the
     // sliding one: the friction is -mu m g along x in all three.
     const double vx = v0 - mu * g * T, x = p.particles[i].x + v0 * T - 0.5 * mu * g * T * T;
@@ -199,7 +201,7 @@ TEST(LammpsWallsBodies, DisksSlidingOnAWallFollowTheAnalyticMotion) {
     EXPECT_NEAR(d.z[i], p.particles[i].z, 1e-9) << who << " chute: F_N = m g";
     EXPECT_NEAR(l[1], p.particles[i].z, 1e-9) << who << " LAMMPS: F_N = m g";
   }
-  EXPECT_EQ(lmp.at(3)[4], 0.0) << "fixed_rotation: nve never spins the disk";
+  EXPECT_EQ(lmp.at(4)[4], 0.0) << "fixed_rotation: nve never spins the disk";
   // The deck's thermo at step 0: E_tr and E_rot (v_erot: 5/4 x erotate/sphere for the disc group only).
   const auto rows = interop::thermoRows(log);
   ASSERT_FALSE(rows.empty()) << log;
@@ -210,8 +212,8 @@ TEST(LammpsWallsBodies, DisksSlidingOnAWallFollowTheAnalyticMotion) {
   gran::LammpsMass fromFile;
   fromFile.rule = gran::LammpsMass::Rule::File;
   const auto back = gran::importLammpsData(dir + "/final.data", p, 1, fromFile);
-  ASSERT_EQ(back.params.particles.size(), 3u);
-  for (std::size_t i = 0; i < 3; ++i) {
+  ASSERT_EQ(back.params.particles.size(), mass.size());
+  for (std::size_t i = 0; i < mass.size(); ++i) {
     const auto& q = back.params.particles[i];
     EXPECT_NEAR(q.mass != 0 ? q.mass : back.params.mass, mass[i], 1e-12 * mass[i]) << "disk " << i;
     EXPECT_NEAR(q.x, lmp.at(static_cast<long long>(i) + 1)[0], 1e-9) << "disk " << i;
@@ -258,7 +260,7 @@ TEST(LammpsWallsBodies, OwnMassesAndFixedRotationAgreeWithVelocityVerlet) {
     EXPECT_EQ(d.omega[i], 0.0) << "disk " << i;
   }
   std::cout << "[ measured ] largest |LAMMPS - chute| in x, z, vx, vz after 3 s: " << worst << "\n";
-  EXPECT_LT(worst, 1e-7);
+  EXPECT_LT(worst, 1e-9);  // measured 4.5e-12 (m, m/s): accumulated round-off
   // The impacts happened: the heaviest disk was pushed into the frozen one and is moving or has moved.
   EXPECT_GT(std::abs(d.x[2] - p.particles[2].x) + std::abs(d.vx[2]), 0.1);
 }
