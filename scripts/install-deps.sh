@@ -27,6 +27,8 @@ PACKAGES=(
   librsvg2-dev libcairo2-dev librsvg2-bin
   # GUI tests and screenshots run under a virtual X server
   xvfb xauth
+  # the GUI stress (scripts/gui_stress.sh, not in CI): keys and mouse through XTEST, window types and states
+  xdotool x11-utils
   # cross-validation against LAMMPS, and running exported decks with MPI
   lammps openmpi-bin
   # benchmark plot (tests/bench/plot_side_by_side.py, standard library only)
