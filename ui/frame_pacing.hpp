@@ -20,7 +20,7 @@ struct FramePacing {
   Duration diagnosticsPeriod = std::chrono::milliseconds(250);  ///< energies() + stability() refresh
 
   /// dirty: the state changed since the last frame; idle: paused (every change is shown at once);
-  /// consumed: the display took the last frame; sinceLast: time since the last frame was published.
+  /// consumed: the display took the last frame; sinceLast: time since the last frame was due (nextDue).
   /// n: mobile disks. At large N the display is throttled to ~30 frames/s: on a 2-core machine every frame
   /// drawn is CPU taken from the simulation (docs/GUI.md, "Performance"), and 30 is plenty to follow a flow.
   bool shouldPublish(bool dirty, bool idle, bool consumed, Duration sinceLast, std::size_t n = 0) const {
@@ -28,6 +28,16 @@ struct FramePacing {
     if (idle) return true;
     if (sinceLast < (n >= largeN ? largeMinPeriod : minPeriod)) return false;
     return consumed || sinceLast >= fallbackPeriod;
+  }
+  /// The frame clock: when the frame just published was due, given when the last one was due. Frames fall
+  /// due every period, not a period after the last publish: the worker checks between batches of about 4 ms,
+  /// and measuring from the publish added up to a batch to every period (53 frames/s at N = 400 with a
+  /// 16 ms period, BENCHMARKS.md). After a gap (paused, a slow display, the first frame) the clock restarts
+  /// from now, so it never bursts to catch up.
+  template <class TimePoint>
+  TimePoint nextDue(TimePoint lastDue, TimePoint now, std::size_t n = 0) const {
+    const Duration period = n >= largeN ? largeMinPeriod : minPeriod;
+    return now - lastDue < 2 * period ? lastDue + period : now;
   }
   /// Whether a frame may copy the diagnostics of the previous one (computed sinceDiagnostics ago) instead
   /// of recomputing them. Never while idle (a paused state is shown exactly) or after a command.

@@ -62,7 +62,7 @@ void SimController::Worker::replaced() {
   owner.m_timeline->reset(*sim);  // a new run: a new history
   anchor();
   dirty = sideDirty = true;
-  lastFrame = lastSide = {};  // publish the new run's frame and parameters in this very iteration
+  lastFrame = lastSide = frameDue = {};  // publish the new run's frame and parameters in this very iteration
   sim->setStepProfiling(stepProfiling);
   QMetaObject::invokeMethod(
       &owner, [o = &owner, p = sim->params(), w = toQt(sim->warnings())] { emit o->simulationReplaced(p, w); },
@@ -279,7 +279,7 @@ void SimController::Worker::apply(cmd::Restore& c) {
   profile.observe(*sim);
   owner.m_timeline->rewound(*sim);  // drops the history after this step: it branches here
   anchor();
-  lastFrame = lastSide = {};
+  lastFrame = lastSide = frameDue = {};
   setRunning(c.run);
   QMetaObject::invokeMethod(
       &owner, [o = &owner, p = sim->params(), s = qint64(sim->stepCount())] { emit o->restored(p, s); },
@@ -432,14 +432,15 @@ void SimController::Worker::publish() {
   const auto t = Clock::now();
   const bool idle = !running && pendingSteps == 0;
   // While idle every change is published at once; while running when the display took the last frame.
-  if (kPacing.shouldPublish(dirty, idle, owner.m_mailbox.consumed(), t - lastFrame,
-                            static_cast<std::size_t>(sim->mobileCount()))) {
+  const auto n = static_cast<std::size_t>(sim->mobileCount());
+  if (kPacing.shouldPublish(dirty, idle, owner.m_mailbox.consumed(), t - frameDue, n)) {
     const double span = seconds(t - lastFrame);
     const std::int64_t steps = sim->stepCount() - stepsAtLastFrame;
     if (span > 0 && span < 1.0 && steps >= 0) stepsPerSecond = 0.8 * stepsPerSecond + 0.2 * steps / span;
     if (idle) stepsPerSecond = 0;
     stepsAtLastFrame = sim->stepCount();
     lastFrame = t;
+    frameDue = kPacing.nextDue(frameDue, t, n);
     const bool reuse = kPacing.reuseDiagnostics(idle, commandSinceFrame, t - lastDiagnostics);
     if (!reuse) lastDiagnostics = t;
     std::shared_ptr<const gran::Frame> f = makeFrame(reuse);

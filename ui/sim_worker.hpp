@@ -43,6 +43,7 @@ struct SimController::Worker {
   std::string status;  // blow-up message shown until the run continues
   std::uint64_t serial = 0, sideVersion = 0;
   Clock::time_point lastFrame, lastSide;
+  Clock::time_point frameDue;  // the frame clock (FramePacing::nextDue): when the last frame was due
   std::int64_t stepsAtLastFrame = 0;
   double stepsPerSecond = 0;
   bool dirty = true;              // something changed since the last frame

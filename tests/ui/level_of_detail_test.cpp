@@ -170,6 +170,28 @@ private slots:
     QVERIFY(!p.reuseDiagnostics(true, false, 100ms));
     QVERIFY(!p.reuseDiagnostics(false, true, 100ms));
   }
+
+  void framePacingKeepsTheRateWhenChecksAreCoarse() {
+    // The worker checks between batches (about 4 ms; here a coarser 5 ms). Publishing when the time since
+    // the last frame's due time reaches the period, and advancing the due time by the period, keeps the
+    // full rate: a clock restarted at each publish would give one frame per 20 ms (50 frames/s) here.
+    const FramePacing p;
+    using C = std::chrono::steady_clock;
+    C::time_point due{}, t = C::time_point{} + 1h;
+    int frames = 0;
+    for (int i = 0; i < 400; ++i, t += 5ms)  // 2 s
+      if (p.shouldPublish(true, false, true, t - due)) {
+        due = p.nextDue(due, t);
+        ++frames;
+      }
+    QVERIFY2(frames >= 2 * 60, qPrintable(QString::number(frames)));
+    QVERIFY2(frames <= 2 * 63, qPrintable(QString::number(frames)));  // still at most ~60 a second
+    // After a pause the clock restarts from now instead of bursting to catch up.
+    const C::time_point late = due + 10s;
+    QCOMPARE(p.nextDue(due, late), late);
+    QCOMPARE(p.nextDue(due, due + 20ms), due + p.minPeriod);
+    QCOMPARE(p.nextDue(due, due + 40ms, p.largeN), due + p.largeMinPeriod);
+  }
 };
 
 QTEST_GUILESS_MAIN(LevelOfDetailTest)
