@@ -7,6 +7,7 @@
 
 #include "gran/core/frame.hpp"
 #include "gran/io/presets.hpp"
+#include "state.hpp"
 
 TEST(FrameMailbox, ConsumerSeesMonotonicCompleteFrames) {
   gran::FrameMailbox box;
@@ -97,4 +98,32 @@ TEST(FrameMailbox, FillFrameReusesDiagnosticsAndAnUnchangedBed) {
   gran::fillFrame(sim, fourth);
   EXPECT_DOUBLE_EQ(fourth.energies.translational, sim.energies().translational);
   EXPECT_EQ(fourth.stability.ratio, sim.stability().ratio);
+}
+
+TEST(FrameMailbox, FrameIsTheParticlesInUserOrderWhenTheEngineReordered) {
+  // fillFrame writes the frame straight from the state (not through particles()): with the disks in spatial
+  // order (reorder.cpp; forced here at 400 disks) every entry must still be the user's disk, rounded to float.
+  gran::Simulation sim(gran::preset("paper-rough-20"));
+  sim.impl().reorderMinDisks = 0;
+  sim.impl().reorderEvery = 1;
+  ASSERT_TRUE(sim.step(20000).ok);  // 1 s: the lattice has fallen and flows, the rows have been rebuilt
+  const auto& ids = sim.impl().s.ids;
+  bool permuted = false;
+  for (std::size_t i = 0; i < ids.size(); ++i) permuted = permuted || ids[i] != i;
+  ASSERT_TRUE(permuted);  // otherwise this test would not test the user order
+  gran::Frame f;
+  gran::fillFrame(sim, f);
+  const auto d = sim.particles();
+  const auto& cl = sim.clusters().clusterId;
+  ASSERT_EQ(f.x.size(), d.x.size());
+  for (std::size_t u = 0; u < d.x.size(); ++u) {
+    EXPECT_EQ(f.x[u], static_cast<float>(d.x[u]));
+    EXPECT_EQ(f.z[u], static_cast<float>(d.z[u]));
+    EXPECT_EQ(f.vx[u], static_cast<float>(d.vx[u]));
+    EXPECT_EQ(f.vz[u], static_cast<float>(d.vz[u]));
+    EXPECT_EQ(f.omega[u], static_cast<float>(d.omega[u]));
+    EXPECT_EQ(f.phi[u], static_cast<float>(d.phi[u]));
+    EXPECT_EQ(f.r[u], static_cast<float>(d.radius[u]));
+    EXPECT_EQ(f.clusterId[u], u < cl.size() ? cl[u] : -1);
+  }
 }
