@@ -5,6 +5,7 @@
 #include <QMetaObject>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <stdexcept>
 
@@ -54,15 +55,20 @@ void SimController::Worker::liveChanged(const char* what) {
 void SimController::Worker::replaced() {
   drag.release();         // the dragged disk belonged to the previous run
   lastPublished.reset();  // a new run: its bed version and diagnostics start afresh
+  spareFrames = {};       // sized for the previous run
   observer.fn = nullptr;  // it belonged to the previous run
   status.clear();
   pendingSteps = 0;
   stepsAtLastFrame = sim->stepCount();
+  // The batch size's first guess for this run, from an optimistic 1e8 atom-steps/s (BENCHMARKS.md: 3-8e7 on
+  // one thread): a batch ends only at a sampler's step, so a guess made for a small run would make the first
+  // batch of a 1,000,000-disk run hundreds of steps, and the window deaf for tens of seconds.
+  secondsPerStep = std::max(1e-5, 1e-8 * double(sim->mobileCount()));
   configureSampling();
   owner.m_timeline->reset(*sim);  // a new run: a new history
   anchor();
   dirty = sideDirty = true;
-  lastFrame = lastSide = {};  // publish the new run's frame and parameters in this very iteration
+  lastFrame = lastSide = frameDue = {};  // publish the new run's frame and parameters in this very iteration
   sim->setStepProfiling(stepProfiling);
   QMetaObject::invokeMethod(
       &owner, [o = &owner, p = sim->params(), w = toQt(sim->warnings())] { emit o->simulationReplaced(p, w); },
@@ -281,7 +287,7 @@ void SimController::Worker::apply(cmd::Restore& c) {
   // Reset builds the scenario with this moment's obstacles.
   baseParams.obstacles = sim->params().obstacles;
   anchor();
-  lastFrame = lastSide = {};
+  lastFrame = lastSide = frameDue = {};
   setRunning(c.run);
   QMetaObject::invokeMethod(
       &owner, [o = &owner, p = sim->params(), s = qint64(sim->stepCount())] { emit o->restored(p, s); },
@@ -399,7 +405,26 @@ void SimController::Worker::stepBatch() {
 // --- publication ---
 
 std::shared_ptr<gran::Frame> SimController::Worker::makeFrame(bool reuseDiagnostics) {
-  auto f = std::make_shared<gran::Frame>();
+  // A published frame is immutable; one that only spareFrames still holds (the display, the mailbox, the
+  // exports and every copy let go of it) is nobody's any more and is refilled in place. The acquire fence
+  // pairs with the releasing decrement of the last other holder, so its reads are over before we write.
+  std::shared_ptr<gran::Frame> f;
+  for (auto& spare : spareFrames) {
+    if (spare && spare.use_count() == 1) {
+      std::atomic_thread_fence(std::memory_order_acquire);
+      f = spare;
+      break;
+    }
+  }
+  if (!f) {
+    f = std::make_shared<gran::Frame>();
+    for (auto& spare : spareFrames) {
+      if (!spare) {
+        spare = f;
+        break;
+      }
+    }
+  }
   gran::fillFrame(*sim, *f, reuseDiagnostics && lastPublished ? lastPublished.get() : nullptr);
   f->serial = ++serial;
   f->profile = profile.current();
@@ -436,15 +461,16 @@ void SimController::Worker::publish() {
   const auto t = Clock::now();
   const bool idle = !running && pendingSteps == 0;
   // While idle every change is published at once; while running when the display took the last frame.
-  if (kPacing.shouldPublish(dirty, idle, owner.m_mailbox.consumed(), t - lastFrame,
-                            static_cast<std::size_t>(sim->mobileCount()))) {
+  const auto n = static_cast<std::size_t>(sim->mobileCount());
+  if (kPacing.shouldPublish(dirty, idle, owner.m_mailbox.consumed(), t - frameDue, n)) {
     const double span = seconds(t - lastFrame);
     const std::int64_t steps = sim->stepCount() - stepsAtLastFrame;
     if (span > 0 && span < 1.0 && steps >= 0) stepsPerSecond = 0.8 * stepsPerSecond + 0.2 * steps / span;
     if (idle) stepsPerSecond = 0;
     stepsAtLastFrame = sim->stepCount();
     lastFrame = t;
-    const bool reuse = kPacing.reuseDiagnostics(idle, commandSinceFrame, t - lastDiagnostics);
+    frameDue = kPacing.nextDue(frameDue, t, n);
+    const bool reuse = kPacing.reuseDiagnostics(idle, commandSinceFrame, t - lastDiagnostics, n);
     if (!reuse) lastDiagnostics = t;
     std::shared_ptr<const gran::Frame> f = makeFrame(reuse);
     lastPublished = f;
