@@ -76,7 +76,12 @@ ViewportWidget::ViewportWidget(SimController* controller, QWidget* parent) : QWi
   m_overlayClock.start();
 }
 
-ViewportWidget::~ViewportWidget() { cleanup(); }
+ViewportWidget::~ViewportWidget() {
+  cleanup();
+  // The GL window and its context are children of the window container, which ~QWidget deletes after this
+  // destructor: the context's aboutToBeDestroyed must not call cleanup() on the half-destroyed object.
+  if (QOpenGLContext* c = m_surface->context()) disconnect(c, nullptr, this, nullptr);
+}
 
 void ViewportWidget::cleanup() {
   if (!m_renderer.isInitialized() || !m_surface->context()) return;
