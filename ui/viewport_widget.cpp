@@ -71,7 +71,11 @@ ViewportWidget::ViewportWidget(SimController* controller, QWidget* parent) : QWi
       "to "
       "inspect it; Shift+click to place an obstacle (on an obstacle: remove it)");
   connect(&m_timer, &QTimer::timeout, this, &ViewportWidget::poll);
-  m_timer.start(16);
+  // Poll well above the display rate: the simulation thread publishes the next frame only once this one is
+  // taken (frame_pacing.hpp), so a 16 ms coarse poll beside its 16 ms frame clock left up to a period
+  // between publish and take, and gave 52-55 frames/s at N = 400. A poll is a mutex and a compare.
+  m_timer.setTimerType(Qt::PreciseTimer);
+  m_timer.start(4);
   m_fpsClock.start();
   m_overlayClock.start();
 }
