@@ -27,6 +27,12 @@ int main(int argc, char** argv) {
     options = ui::parseAppOptions(QCoreApplication::arguments(), &code);
   }
   if (!options) return code;
+  // A window's update request is delivered after an idle time of 5 ms where the platform has no vsync signal
+  // (X11, Xvfb): the live view asks for a paint each time a frame arrives, so the wait is latency on every
+  // frame, and it held N = 400 at 58 frames/s with frames built 62.5 a second (BENCHMARKS.md, "The GUI at
+  // N = 400"). Updates are requested only when there is something new to draw, so the event loop does not
+  // need that idle time. A value set by the user is kept.
+  if (!qEnvironmentVariableIsSet("QT_QPA_UPDATE_IDLE_TIME")) qputenv("QT_QPA_UPDATE_IDLE_TIME", "0");
   QApplication app(argc, argv);
   setNames();
   QApplication::setApplicationDisplayName("Chute");

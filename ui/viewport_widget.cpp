@@ -175,7 +175,9 @@ void ViewportWidget::poll() {
     m_fpsCount = 0;
   }
   if (m_pinned) return;
-  auto f = m_controller->takeFrame();
+  // Looked at, not taken: the sim thread builds the next frame once this one is drawn (paintGL), so no
+  // frame is replaced while its update request waits (frame_pacing.hpp, FrameMailbox::markShown).
+  auto f = m_controller->latestFrame();
   if (!f || (m_frame && f->serial == m_frame->serial)) return;
   const bool first = !m_frame || f->length != m_frame->length || f->step < m_frame->step;
   // Going back in time (a new run, a timeline frame before): its bed may differ under the same bedVersion.
@@ -220,6 +222,7 @@ void ViewportWidget::paintGL() {
     m_styleDirty = false;
     ++m_fpsCount;
     ++m_framesPainted;
+    if (!m_pinned) m_controller->frameShown(m_frame->serial);
     emit frameShown();
   }
   if (m_frame && m_frame->bedVersion != m_uploadedBed) {

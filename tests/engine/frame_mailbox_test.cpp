@@ -68,6 +68,22 @@ TEST(FrameMailbox, TakeMarksTheFrameAsShown) {
   EXPECT_FALSE(box.consumed());  // a new frame waits to be taken
 }
 
+TEST(FrameMailbox, MarkShownCountsOnlyTheNewestFrame) {
+  gran::FrameMailbox box;
+  auto f = std::make_shared<gran::Frame>();
+  f->serial = 7;
+  box.publish(f);
+  EXPECT_EQ(box.latest()->serial, 7u);
+  EXPECT_FALSE(box.consumed());  // looked at, not yet drawn
+  auto g = std::make_shared<gran::Frame>();
+  g->serial = 8;
+  box.publish(g);
+  box.markShown(7);  // drawn late: frame 8 arrived meanwhile and still waits
+  EXPECT_FALSE(box.consumed());
+  box.markShown(8);
+  EXPECT_TRUE(box.consumed());
+}
+
 TEST(FrameMailbox, FillFrameReusesDiagnosticsAndAnUnchangedBed) {
   gran::Simulation sim(gran::preset("smoke"));
   ASSERT_TRUE(sim.step(500).ok);
