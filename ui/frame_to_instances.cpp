@@ -5,14 +5,45 @@
 #include <cmath>
 
 namespace ui {
-namespace {
 
-constexpr std::uint32_t kDarkLine = rgba(0x10, 0x10, 0x10);
-constexpr std::uint32_t kLightLine = rgba(0xf8, 0xf8, 0xf8);
+std::uint32_t stickColor(std::uint32_t fill) {
+  return luminance(fill) > 0.45 ? DiskColours::kDarkInk : DiskColours::kLightInk;
+}
 
-}  // namespace
+std::size_t mobileCount(const gran::Frame& f) {
+  return std::min({f.x.size(), f.z.size(), f.r.size(), f.vx.size(), f.vz.size()});
+}
 
-std::uint32_t stickColor(std::uint32_t fill) { return luminance(fill) > 0.45 ? kDarkLine : kLightLine; }
+ColourScales colourScales(const gran::Frame& f, const ViewStyle& s, bool forSticks) {
+  const std::size_t n = mobileCount(f);
+  const bool speed = s.speedScale <= 0 && (forSticks || s.mode == ColorMode::Speed);
+  const bool spin = s.spinScale <= 0 && (forSticks || s.mode == ColorMode::Spin);
+  double vmax2 = 0, wmax = 0;
+  const std::size_t nw = spin ? std::min(n, f.omega.size()) : 0;
+  if (speed || spin)
+    for (std::size_t i = 0; i < n; ++i) {  // one pass for both (the loop-invariant tests are hoisted)
+      if (speed) vmax2 = std::max(vmax2, double(f.vx[i]) * f.vx[i] + double(f.vz[i]) * f.vz[i]);
+      if (i < nw) wmax = std::max(wmax, std::abs(double(f.omega[i])));
+    }
+  ColourScales c;
+  c.maxSpeed = s.speedScale > 0 ? s.speedScale : std::sqrt(vmax2);  // a locked scale wins (View > Scales)
+  c.maxSpin = s.spinScale > 0 ? s.spinScale : wmax;
+  return c;
+}
+
+ColorBar colourBar(const ViewStyle& s, const ColourScales& c) {
+  switch (s.mode) {
+    case ColorMode::Plain: break;
+    case ColorMode::Speed:
+      return {s.speedScale > 0 ? "speed |v| [m/s] (locked scale)" : "speed |v| [m/s]", 0.0, c.maxSpeed, s.map, false};
+    case ColorMode::Spin:
+      return {s.spinScale > 0 ? "spin \xcf\x89 [rad/s] (+ = counter-clockwise; locked)"
+                              : "spin \xcf\x89 [rad/s] (+ = counter-clockwise)",
+              -c.maxSpin, c.maxSpin, s.map, false};
+    case ColorMode::Cluster: return {"cluster id (grey: in no cluster)", 0, 6, s.map, true};
+  }
+  return {};
+}
 
 Instances frameToInstances(const gran::Frame& f, const ViewStyle& s) {
   Instances out;
@@ -22,50 +53,15 @@ Instances frameToInstances(const gran::Frame& f, const ViewStyle& s) {
 
 void frameToInstances(const gran::Frame& f, const ViewStyle& s, Instances& out) {
   out.serial = f.serial;
-  out.bar = ColorBar{};
-  const std::size_t n = std::min({f.x.size(), f.z.size(), f.r.size(), f.vx.size(), f.vz.size()});
-  double vmax2 = 0, wmax = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    vmax2 = std::max(vmax2, double(f.vx[i]) * f.vx[i] + double(f.vz[i]) * f.vz[i]);
-    if (i < f.omega.size()) wmax = std::max(wmax, std::abs(double(f.omega[i])));
-  }
-  out.maxSpeed = s.speedScale > 0 ? s.speedScale : std::sqrt(vmax2);  // a locked scale wins (View > Scales)
-  if (s.spinScale > 0) wmax = s.spinScale;
-  const double inv = out.maxSpeed > 0 ? 1.0 / out.maxSpeed : 0.0;
-
-  switch (s.mode) {
-    case ColorMode::Plain: break;
-    case ColorMode::Speed:
-      out.bar = {s.speedScale > 0 ? "speed |v| [m/s] (locked scale)" : "speed |v| [m/s]", 0.0, out.maxSpeed, s.map,
-                 false};
-      break;
-    case ColorMode::Spin:
-      out.bar = {s.spinScale > 0 ? "spin \xcf\x89 [rad/s] (+ = counter-clockwise; locked)"
-                                 : "spin \xcf\x89 [rad/s] (+ = counter-clockwise)",
-                 -wmax, wmax, s.map, false};
-      break;
-    case ColorMode::Cluster: out.bar = {"cluster id (grey: in no cluster)", 0, 6, s.map, true}; break;
-  }
-
+  const std::size_t n = mobileCount(f);
+  const ColourScales scales = colourScales(f, s);
+  out.maxSpeed = scales.maxSpeed;
+  out.maxSpin = scales.maxSpin;
+  out.bar = colourBar(s, scales);
+  const DiskColours colours(f, s, scales);
+  const double inv = colours.inverseSpeedScale();
   out.disks.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const bool member = i < f.clusterId.size() && f.clusterId[i] >= 0;
-    const bool bold = s.boldClusters && member;
-    std::uint32_t fill = kPlainFill;
-    switch (s.mode) {
-      case ColorMode::Plain:
-        fill = s.dark ? (bold ? kDarkClusterFill : kDarkPlainFill) : (bold ? kClusterFill : kPlainFill);
-        break;
-      case ColorMode::Speed:
-        fill = mapColor(s.map, std::sqrt(double(f.vx[i]) * f.vx[i] + double(f.vz[i]) * f.vz[i]) * inv);
-        break;
-      case ColorMode::Spin: {
-        const double w = i < f.omega.size() ? f.omega[i] : 0.0;
-        fill = mapColor(s.map, wmax > 0 ? 0.5 + 0.5 * std::clamp(w / wmax, -1.0, 1.0) : 0.5);
-        break;
-      }
-      case ColorMode::Cluster: fill = member ? categoryColor(f.clusterId[i]) : rgba(0xb8, 0xb8, 0xb8); break;
-    }
     DiskInstance& d = out.disks[i];
     d.x = f.x[i];
     d.z = f.z[i];
@@ -80,12 +76,9 @@ void frameToInstances(const gran::Frame& f, const ViewStyle& s, Instances& out) 
     }
     d.sx = s.sticks ? static_cast<float>(sx) : 0.f;
     d.sz = s.sticks ? static_cast<float>(sz) : 0.f;
-    d.outline = bold ? kBoldOutline : kThinOutline;
-    d.fill = fill;
-    // Bold members get a thick ring of the theme's ink, dark on the light ground and light on the dark one
-    // (in colour modes the colour is kept and boldness is added: never colour alone); free disks a thin grey
-    // one. The stick colour follows the fill (stickColor()).
-    d.line = bold ? (s.dark ? kLightLine : kDarkLine) : (s.dark ? rgba(0x9a, 0xa2, 0xaa) : rgba(0x50, 0x50, 0x50));
+    d.outline = colours.bold(i) ? kBoldOutline : kThinOutline;
+    d.fill = colours.fill(i);
+    d.line = colours.line(i);
   }
 }
 

@@ -7,6 +7,7 @@
 // everything. Exports (PNG, SVG) always draw full detail.
 #pragma once
 
+#include <QColor>
 #include <QImage>
 
 #include <utility>
@@ -64,6 +65,37 @@ std::size_t cullGhostsToView(const std::vector<DiskInstance>& all, double v0x, d
 enum class DotColour { Fill, Line };
 std::size_t rasterizeDots(QImage& img, const std::vector<DiskInstance>& disks, const ViewTransform& t, double dpr,
                           float opacity, float offsetX = 0.f, DotColour colour = DotColour::Fill);
+
+/// A ghost copy at the dots level: mobile disk `index` of the frame, seen at x [m] (its x shifted by -L or +L).
+struct GhostDot {
+  std::uint32_t index;
+  float x;
+};
+/// Storage drawFrameDots reuses from frame to frame (the live view keeps one).
+struct FrameDotsScratch {
+  std::vector<GhostDot> ghosts;        ///< the ghost copies in view (cullGhostsToView's list, by index)
+  std::vector<std::uint32_t> squares;  ///< the disks larger than a pixel that reach into the image
+};
+
+/// What the live view draws at the dots level, in its order: the background, the bed's ghost copies and the
+/// mobile disks' ghosts (faded), the bed, the mobile disks.
+struct DotsScene {
+  double v0x = 0, v1x = 0, v0z = 0, v1z = 0;  ///< the world rectangle in view [m]
+  bool ghosts = true;                         ///< the period's copies at the seams
+  std::vector<float> bedOffsets;              ///< visiblePeriodOffsets() of the bed
+  float ghostAlpha = 0;                       ///< opacity of the copies (the view: kGhostAlpha)
+  QColor background;
+};
+/// Draws a frame's dots into `img` (Format_RGBA8888_Premultiplied, device pixels) in one pass over the frame's
+/// float arrays: no instances of its mobile disks are built, colours (DiskColours) are worked out only for the
+/// disks that land in the image, and the ghosts of the seam strips are found in the same pass. The same pixels
+/// as the layers drawn one by one: img filled with the background, then rasterizeDots of the bed at each
+/// offset != 0 and of cullGhostsToView(instances) at ghostAlpha, of the bed, and of the instances at 1, with
+/// instances = frameToInstances(f, s).disks (the dots' colour: the outline in the plain mode, else the fill).
+/// Returns the number of disks that landed in the image (copies counted).
+std::size_t drawFrameDots(QImage& img, const gran::Frame& f, const std::vector<DiskInstance>& bed, const ViewStyle& s,
+                          const ColourScales& scales, const ViewTransform& t, double dpr, const DotsScene& scene,
+                          FrameDotsScratch& scratch);
 
 /// Rows [first, last) of an ARGB32/RGBA8888 premultiplied image that contain a pixel with alpha > 0,
 /// merged into bands (gaps of fewer than `gap` rows are closed). The overlays (labels, scale bar, colour

@@ -155,9 +155,20 @@ ViewTransform ViewportWidget::transform() const {
   return t;
 }
 
+QRectF ViewportWidget::frameBounds() {
+  // Once per frame: at N = 1,000,000 a pass over the disks, wanted by the fit (every new frame while the view
+  // follows the pile) and by the seams (every paint).
+  if (m_frame.get() != m_boundsFrame || m_frame->serial != m_boundsSerial) {
+    m_bounds = sceneBounds(*m_frame);
+    m_boundsFrame = m_frame.get();
+    m_boundsSerial = m_frame->serial;
+  }
+  return m_bounds;
+}
+
 void ViewportWidget::fitToView() {
   m_autoFit = true;
-  if (m_frame) m_view = ViewTransform::fit(sceneBounds(*m_frame), size(), currentTilt());
+  if (m_frame) m_view = ViewTransform::fit(frameBounds(), size(), currentTilt());
   update();
 }
 
@@ -185,7 +196,7 @@ void ViewportWidget::poll() {
   m_frame = std::move(f);
   if (first || m_autoFit) {
     // Follow the pile while the user has not taken over; grow-only, so a bouncing grain doesn't jitter it.
-    const ViewTransform fit = ViewTransform::fit(sceneBounds(*m_frame), size(), currentTilt());
+    const ViewTransform fit = ViewTransform::fit(frameBounds(), size(), currentTilt());
     if (first || fit.scale < m_view.scale * 0.999 || std::abs(fit.tilt - m_view.tilt) > 1e-9) m_view = fit;
   }
   update();
@@ -203,7 +214,7 @@ void ViewportWidget::initializeGL() {
 }
 
 void ViewportWidget::resizeGL(int, int) {
-  if (m_autoFit && m_frame) m_view = ViewTransform::fit(sceneBounds(*m_frame), size(), currentTilt());
+  if (m_autoFit && m_frame) m_view = ViewTransform::fit(frameBounds(), size(), currentTilt());
 }
 
 void ViewportWidget::paintGL() {
@@ -212,9 +223,25 @@ void ViewportWidget::paintGL() {
   ++m_timings.paints;
   const QSizeF sz = size();
   const ViewTransform t = transform();
+  const float mpp = float(1.0 / (t.scale * devicePixelRatioF()));
+  // Level of detail from the nominal radius on screen; the user's stick setting is already in the instances.
+  const DiskDetail detail = m_frame ? diskDetail(m_detailMode, m_frame->radius / double(mpp)) : DiskDetail::Full;
+  // The dots are drawn from the frame's arrays (drawFrameDots): their instances are built only if something
+  // else draws them (the GL disks when zoomed in, the QPainter fallback).
+  const bool dots = detail == DiskDetail::Dots && !m_glFailed;
   if (m_frame && (m_frame->serial != m_uploadedSerial || m_styleDirty)) {
     const auto t0 = Clock::now();
-    frameToInstances(*m_frame, m_style, m_instances);
+    if (dots) {
+      const ColourScales c = colourScales(*m_frame, m_style, false);  // what the colours and the bar need
+      m_instances.serial = m_frame->serial;
+      m_instances.maxSpeed = c.maxSpeed;
+      m_instances.maxSpin = c.maxSpin;
+      m_instances.bar = colourBar(m_style, c);
+      m_instancesBuilt = false;
+    } else {
+      frameToInstances(*m_frame, m_style, m_instances);
+      m_instancesBuilt = true;
+    }
     m_timings.instances += secondsSince(t0);
     m_cullDirty = true;
     ++m_timings.newFrames;
@@ -224,6 +251,13 @@ void ViewportWidget::paintGL() {
     ++m_framesPainted;
     if (!m_pinned) m_controller->frameShown(m_frame->serial);
     emit frameShown();
+  }
+  if (m_frame && !dots && !m_instancesBuilt) {  // zoomed in on a frame drawn as dots so far
+    const auto t0 = Clock::now();
+    frameToInstances(*m_frame, m_style, m_instances);
+    m_instancesBuilt = true;
+    m_cullDirty = true;
+    m_timings.instances += secondsSince(t0);
   }
   if (m_frame && m_frame->bedVersion != m_uploadedBed) {
     m_bed = bedToInstances(*m_frame);
@@ -262,12 +296,8 @@ void ViewportWidget::paintGL() {
   // would otherwise punch translucent holes that the compositor shows as dark).
   gl->glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   const QMatrix4x4 clip = t.clipMatrix(sz);
-  const float mpp = float(1.0 / (t.scale * devicePixelRatioF()));
   const float L = float(m_frame->length);
-  // Level of detail from the nominal radius on screen; the user's stick setting is already in the instances.
-  const DiskDetail detail = diskDetail(m_detailMode, m_frame->radius / double(mpp));
   m_lastDetail = detail;
-  const bool dots = detail == DiskDetail::Dots;
   // The world rectangle in view (axis-aligned around the possibly tilted screen).
   double v0 = 0, v1 = 0, w0 = 0, w1 = 0;
   {
@@ -292,20 +322,23 @@ void ViewportWidget::paintGL() {
       t.cx, t.cz, t.scale, t.tilt, sz.width(), sz.height(), m_options.ghosts ? 1.0 : 0.0, dots ? 1.0 : 0.0};
   if (m_cullDirty || cullKey != m_cullKey) {
     auto t0 = Clock::now();
-    if (dots)  // the dots skip what is off the image themselves: no copy of the disks in view
-      cullGhostsToView(m_instances.disks, v0, v1, w0, w1, L, m_options.ghosts, m_ghostVisible);
-    else
-      cullToView(m_instances.disks, v0, v1, w0, w1, L, m_options.ghosts, m_visible, m_ghostVisible);
     if (dots) {
+      // One pass from the frame's arrays to the image (the ghosts of the seam strips first, then the bed, then
+      // the disks; off-image disks skipped): no instances, no copy of the disks in view.
       if (m_dots.size() != pxDraw) m_dots = QImage(pxDraw, QImage::Format_RGBA8888_Premultiplied);
-      m_dots.fill(QColor(bg.red(), bg.green(), bg.blue()));
-      // Plain mode: a sub-pixel disk drawn in full is all outline (the ring is at least a pixel wide).
-      const DotColour dc = m_style.mode == ColorMode::Plain ? DotColour::Line : DotColour::Fill;
-      for (const float off : bedOffsets)
-        if (off != 0.f) rasterizeDots(m_dots, m_bed, t, dprDraw, float(kGhostAlpha), off, dc);
-      rasterizeDots(m_dots, m_ghostVisible, t, dprDraw, float(kGhostAlpha), 0.f, dc);
-      rasterizeDots(m_dots, m_bed, t, dprDraw, 1.f, 0.f, dc);
-      rasterizeDots(m_dots, m_instances.disks, t, dprDraw, 1.f, 0.f, dc);
+      DotsScene scene;
+      scene.v0x = v0;
+      scene.v1x = v1;
+      scene.v0z = w0;
+      scene.v1z = w1;
+      scene.ghosts = m_options.ghosts;
+      scene.bedOffsets = bedOffsets;
+      scene.ghostAlpha = float(kGhostAlpha);
+      scene.background = bg;
+      drawFrameDots(m_dots, *m_frame, m_bed, m_style, {m_instances.maxSpeed, m_instances.maxSpin}, t, dprDraw, scene,
+                    m_dotsScratch);
+    } else {
+      cullToView(m_instances.disks, v0, v1, w0, w1, L, m_options.ghosts, m_visible, m_ghostVisible);
     }
     m_timings.instances += secondsSince(t0);
     if (!dots) {
@@ -336,7 +369,7 @@ void ViewportWidget::paintGL() {
 
   // Seams in GL, exact for every frame.
   if (m_options.seams && L > 0) {
-    const QRectF b = sceneBounds(*m_frame);
+    const QRectF b = frameBounds();
     const double pad = 0.15 * b.height();
     const float z0 = float(b.top() - pad), z1 = float(b.bottom() + pad);
     QColor c = m_options.foreground;

@@ -77,7 +77,7 @@ public:
   struct Timings {
     int paints = 0;        ///< paintGL calls
     int newFrames = 0;     ///< ... with a new frame
-    double instances = 0;  ///< frameToInstances and the culling to the view (cullToView) [s]
+    double instances = 0;  ///< frameToInstances and the culling to the view (cullToView), or the dots [s]
     double upload = 0;     ///< instance uploads [s]
     double draw = 0;       ///< GL draw calls (with glFinish when finishEachFrame: the rasterisation too) [s]
     double overlay = 0;    ///< overlay image and its draw [s]
@@ -121,13 +121,19 @@ private:
   void cleanup();
   void zoomBy(double f);
   double currentTilt() const;
+  /// sceneBounds() of the shown frame, worked out once per frame.
+  QRectF frameBounds();
 
   SimController* m_controller;
   Surface* m_surface = nullptr;  // owned by its window container (a child widget)
   QTimer m_timer;
   DiskRenderer m_renderer;
   std::shared_ptr<const gran::Frame> m_frame;
-  Instances m_instances;
+  Instances m_instances;  // serial, scales and colour bar of the shown frame; its disks only if m_instancesBuilt
+  bool m_instancesBuilt = false;  // m_instances.disks holds the shown frame's disks (the dots level skips them)
+  QRectF m_bounds;                // frameBounds() of ...
+  const gran::Frame* m_boundsFrame = nullptr;
+  std::uint64_t m_boundsSerial = 0;  // ... this frame
   std::vector<DiskInstance> m_bed;
   std::uint64_t m_uploadedSerial = 0;
   std::int64_t m_uploadedBed = -1;
@@ -158,6 +164,7 @@ private:
   std::vector<DiskInstance> m_visible, m_ghostVisible;  // what was uploaded: the disks in view (cullToView)
   std::array<double, 8> m_cullKey{};                    // the view they were culled for
   QImage m_dots;                                        // the "dots" level of detail, drawn on the CPU
+  FrameDotsScratch m_dotsScratch;                       // drawFrameDots' lists, kept between frames
   bool m_cullDirty = true;
   bool m_finishEachFrame = false;
   bool m_pinned = false;  // showing a timeline frame (pinFrame)

@@ -57,6 +57,35 @@ private slots:
     QCOMPARE(in.disks[2].r, 1.5f);
     QCOMPARE(in.disks[2].z, 7.f);
   }
+  // The dots level reads only the scales its colours need (no pass over the velocities in the plain and
+  // cluster modes): the colour bar and the colours are frameToInstances' in every mode.
+  void leanScalesGiveTheSameBarAndColours() {
+    const gran::Frame f = threeDisks();
+    for (const ColorMode mode : {ColorMode::Plain, ColorMode::Speed, ColorMode::Spin, ColorMode::Cluster})
+      for (const double locked : {0.0, 2.0}) {
+        ViewStyle s;
+        s.mode = mode;
+        s.speedScale = locked;
+        s.spinScale = locked;
+        const Instances in = frameToInstances(f, s);
+        const ColourScales lean = colourScales(f, s, false);
+        const ColorBar bar = colourBar(s, lean);
+        QCOMPARE(bar.label, in.bar.label);
+        QCOMPARE(bar.lo, in.bar.lo);
+        QCOMPARE(bar.hi, in.bar.hi);
+        const DiskColours c(f, s, lean);
+        for (std::size_t i = 0; i < in.disks.size(); ++i) {
+          QCOMPARE(c.fill(i), in.disks[i].fill);
+          QCOMPARE(c.line(i), in.disks[i].line);
+        }
+      }
+    ViewStyle plain;
+    QCOMPARE(colourScales(f, plain, false).maxSpeed, 0.0);  // not needed, not computed
+    QCOMPARE(colourScales(f, plain, true).maxSpeed, 5.0);
+    ViewStyle spin;
+    spin.mode = ColorMode::Spin;
+    QCOMPARE(colourScales(f, spin, false).maxSpin, 2.0);
+  }
   void clusterMembersAreBold() {
     const auto in = frameToInstances(threeDisks(), ViewStyle{});
     QCOMPARE(in.disks[0].outline, kThinOutline);

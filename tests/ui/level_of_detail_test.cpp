@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <chrono>
+#include <random>
 
 #include "frame_pacing.hpp"
 #include "level_of_detail.hpp"
@@ -27,6 +28,128 @@ DiskInstance disk(float x, float z, float r = 1.f) {
 
 bool hasX(const std::vector<DiskInstance>& v, float x) {
   return std::any_of(v.begin(), v.end(), [x](const DiskInstance& d) { return d.x == x; });
+}
+
+/// A small flowing pile for the dots: n polydisperse disks over the period [0, L) = [0, 10) m (some of them
+/// within a radius of the seams, where the ghosts are), speeds, spins and clusters all different, and a bed row.
+gran::Frame pileFrame(int n, float rMin, float rMax, unsigned seed) {
+  std::mt19937 rng(seed);
+  auto u = [&](float a, float b) { return std::uniform_real_distribution<float>(a, b)(rng); };
+  gran::Frame f;
+  f.serial = 3;
+  f.length = 10;
+  f.radius = 0.5 * (rMin + rMax);
+  for (int i = 0; i < n; ++i) {
+    const float x = i % 7 == 0 ? (i % 2 ? u(0.f, 0.4f) : u(9.6f, 10.f)) : u(0.f, 10.f);  // 1 in 7 at a seam
+    f.x.push_back(x);
+    f.z.push_back(u(0.f, 2.f));
+    f.r.push_back(u(rMin, rMax));
+    f.vx.push_back(u(-3.f, 1.f));
+    f.vz.push_back(u(-1.f, 1.f));
+    f.omega.push_back(u(-20.f, 20.f));
+    f.clusterId.push_back(i % 5 == 0 ? int(rng() % 9) : -1);
+  }
+  for (int i = 0; i < 40; ++i) {
+    f.bedX.push_back(0.25f * float(i));
+    f.bedZ.push_back(-0.15f);
+    f.bedR.push_back(0.12f);
+  }
+  return f;
+}
+
+struct DotsCase {
+  ViewTransform t;
+  QSize px;
+  double dpr = 1;
+  bool ghosts = true;
+};
+
+/// The world rectangle in view and the bed's period copies, as the live view works them out.
+DotsScene sceneFor(const gran::Frame& f, const DotsCase& c) {
+  const QSizeF sz = QSizeF(c.px) / c.dpr;
+  const QPointF q[4] = {c.t.toWorld({0, 0}, sz), c.t.toWorld({sz.width(), 0}, sz), c.t.toWorld({0, sz.height()}, sz),
+                        c.t.toWorld({sz.width(), sz.height()}, sz)};
+  DotsScene s;
+  s.v0x = s.v1x = q[0].x();
+  s.v0z = s.v1z = q[0].y();
+  for (const QPointF& p : q) {
+    s.v0x = std::min(s.v0x, p.x());
+    s.v1x = std::max(s.v1x, p.x());
+    s.v0z = std::min(s.v0z, p.y());
+    s.v1z = std::max(s.v1z, p.y());
+  }
+  s.ghosts = c.ghosts;
+  const double margin = 2.0 * f.radius;
+  s.bedOffsets = visiblePeriodOffsets(s.v0x, s.v1x, -margin, f.length + margin, f.length, c.ghosts);
+  s.ghostAlpha = 0.28f;
+  s.background = QColor(250, 248, 240);
+  return s;
+}
+
+enum class Order { Right, GhostsOnTop };
+/// The dots drawn layer by layer from the instances (the live view before the fused pass): frameToInstances,
+/// cullGhostsToView, then rasterizeDots per layer. GhostsOnTop: a wrong order, to show the frames below can
+/// tell the difference.
+QImage multiPass(const gran::Frame& f, const ViewStyle& st, const DotsCase& c, std::size_t* drawn,
+                 Order order = Order::Right) {
+  const DotsScene s = sceneFor(f, c);
+  QImage img(c.px, QImage::Format_RGBA8888_Premultiplied);
+  img.fill(s.background);
+  const Instances in = frameToInstances(f, st);
+  const std::vector<DiskInstance> bed = bedToInstances(f);
+  std::vector<DiskInstance> ghosts;
+  cullGhostsToView(in.disks, s.v0x, s.v1x, s.v0z, s.v1z, f.length, s.ghosts, ghosts);
+  const DotColour dc = st.mode == ColorMode::Plain ? DotColour::Line : DotColour::Fill;
+  std::size_t n = 0;
+  for (const float off : s.bedOffsets)
+    if (off != 0.f) n += rasterizeDots(img, bed, c.t, c.dpr, s.ghostAlpha, off, dc);
+  if (order == Order::Right) n += rasterizeDots(img, ghosts, c.t, c.dpr, s.ghostAlpha, 0.f, dc);
+  n += rasterizeDots(img, bed, c.t, c.dpr, 1.f, 0.f, dc);
+  n += rasterizeDots(img, in.disks, c.t, c.dpr, 1.f, 0.f, dc);
+  if (order == Order::GhostsOnTop) n += rasterizeDots(img, ghosts, c.t, c.dpr, s.ghostAlpha, 0.f, dc);
+  if (drawn) *drawn = n;
+  return img;
+}
+
+QImage fused(const gran::Frame& f, const ViewStyle& st, const DotsCase& c, std::size_t* drawn) {
+  QImage img(c.px, QImage::Format_RGBA8888_Premultiplied);
+  FrameDotsScratch scratch;
+  const std::size_t n =
+      drawFrameDots(img, f, bedToInstances(f), st, colourScales(f, st, false), c.t, c.dpr, sceneFor(f, c), scratch);
+  if (drawn) *drawn = n;
+  return img;
+}
+
+/// Pixels that differ (exact comparison of the premultiplied bytes), and where the first one is.
+int differingPixels(const QImage& a, const QImage& b, QString* first = nullptr) {
+  if (a.size() != b.size()) return -1;
+  int n = 0;
+  for (int y = 0; y < a.height(); ++y)
+    for (int x = 0; x < a.width(); ++x) {
+      const uchar* p = a.constScanLine(y) + 4 * x;
+      const uchar* q = b.constScanLine(y) + 4 * x;
+      if (std::equal(p, p + 4, q)) continue;
+      if (n++ == 0 && first)
+        *first = QString("(%1, %2): %3 %4 %5 %6 vs %7 %8 %9 %10")
+                     .arg(x)
+                     .arg(y)
+                     .arg(p[0])
+                     .arg(p[1])
+                     .arg(p[2])
+                     .arg(p[3])
+                     .arg(q[0])
+                     .arg(q[1])
+                     .arg(q[2])
+                     .arg(q[3]);
+    }
+  return n;
+}
+
+int pixelsOtherThan(const QImage& img, QColor c) {
+  int n = 0;
+  for (int y = 0; y < img.height(); ++y)
+    for (int x = 0; x < img.width(); ++x) n += img.pixelColor(x, y) != c;
+  return n;
 }
 
 }  // namespace
@@ -168,10 +291,111 @@ private slots:
     const QColor m = img.pixelColor(50, 29);
     QVERIFY2(std::abs(m.red() - 191) <= 2 && std::abs(m.green() - 128) <= 2 && std::abs(m.blue() - 191) <= 2,
              qPrintable(m.name()));
+    // Disks that alternate between two pixels add up on each as if they came in a row (the sums are kept per
+    // pixel, not per run of neighbours).
+    img.fill(Qt::white);
+    std::vector<DiskInstance> alternating = pile(4000, rgba(0, 0, 0));
+    for (std::size_t i = 1; i < alternating.size(); i += 2) alternating[i].x = 0.11f;  // pixel (51, 29)
+    rasterizeDots(img, alternating, t, 1.0, 1.f);
+    for (const int x : {50, 51})
+      QVERIFY2(std::abs(img.pixelColor(x, 29).red() - 128) <= 2,
+               qPrintable(QString::number(img.pixelColor(x, 29).red())));
     // The sums are cleared after each call: a second call on a fresh image starts from nothing.
     img.fill(Qt::white);
     rasterizeDots(img, {}, t, 1.0, 1.f);
     QCOMPARE(img.pixelColor(50, 29), QColor(Qt::white));
+  }
+
+  // The live view draws the dots in one pass from the frame's arrays (drawFrameDots): the same bytes as the
+  // layers drawn one by one from the instances, for every colour mode, sub-pixel disks and squares, a tilted
+  // view, a view partly off the pile, device pixel ratio 2, ghosts on and off.
+  void fusedDotsAreTheLayeredDots() {
+    const gran::Frame f = pileFrame(700, 0.03f, 0.09f, 11);
+    std::vector<DotsCase> cases;
+    auto view = [](double cx, double cz, double scale, double tilt, QSize px, double dpr = 1, bool ghosts = true) {
+      DotsCase c;
+      c.t.cx = cx;
+      c.t.cz = cz;
+      c.t.scale = scale;
+      c.t.tilt = tilt;
+      c.px = px;
+      c.dpr = dpr;
+      c.ghosts = ghosts;
+      return c;
+    };
+    cases.push_back(view(5, 1, 9, 0, {110, 40}));            // whole period and both seam strips: r 0.3-0.8 px
+    cases.push_back(view(5, 1, 9, 0, {110, 40}, 1, false));  // ghosts off
+    cases.push_back(view(5, 1, 5, 0.35, {90, 50}));          // tilted, all sub-pixel
+    cases.push_back(view(0.5, 1, 14, 0, {60, 40}));          // the left seam, most of the pile off the image
+    cases.push_back(view(9.8, 1.2, 7, -0.2, {60, 40}, 2));   // the right seam at dpr 2: squares of 1-2 px
+    int compared = 0;
+    for (const ColorMode mode : {ColorMode::Plain, ColorMode::Speed, ColorMode::Spin, ColorMode::Cluster})
+      for (const bool dark : {false, true})
+        for (std::size_t k = 0; k < cases.size(); ++k) {
+          ViewStyle st;
+          st.mode = mode;
+          st.dark = dark;
+          st.boldClusters = !dark || mode != ColorMode::Plain;
+          if (dark) st.speedScale = 1.5;  // locked scales: the faster disks saturate
+          if (dark) st.spinScale = 8;
+          std::size_t nRef = 0, nFused = 0;
+          const QImage ref = multiPass(f, st, cases[k], &nRef), got = fused(f, st, cases[k], &nFused);
+          QString where;
+          const int bad = differingPixels(ref, got, &where);
+          QVERIFY2(bad == 0, qPrintable(QString("mode %1 dark %2 case %3: %4 pixels differ, first %5")
+                                            .arg(int(mode))
+                                            .arg(dark)
+                                            .arg(k)
+                                            .arg(bad)
+                                            .arg(where)));
+          QCOMPARE(nFused, nRef);
+          QVERIFY(nRef > 50);  // a picture, not an empty view
+          ++compared;
+        }
+    QCOMPARE(compared, 40);
+
+    // The frames above can tell a wrong picture: the ghosts drawn over the disks instead of under them, a
+    // wrong colour, the ghosts left out. (So the exact comparison is a check, not a formality.)
+    ViewStyle st;
+    const QImage right = multiPass(f, st, cases[0], nullptr);
+    QVERIFY(differingPixels(right, multiPass(f, st, cases[0], nullptr, Order::GhostsOnTop)) > 0);
+    ViewStyle speed;
+    speed.mode = ColorMode::Speed;
+    QVERIFY(differingPixels(right, fused(f, speed, cases[0], nullptr)) > 20);
+    QVERIFY(differingPixels(right, fused(f, st, cases[1], nullptr)) > 0);
+    QVERIFY(pixelsOtherThan(right, sceneFor(f, cases[0]).background) > 400);
+  }
+
+  // At N = 1,000,000 with the chute in view hundreds of disks share a pixel: the sums of the fused pass (run
+  // by run in registers) are the layered ones to the bit.
+  void fusedDotsSumPackedPiles() {
+    gran::Frame f = pileFrame(30000, 0.002f, 0.004f, 5);
+    DotsCase c;
+    c.t.cx = 5;
+    c.t.cz = 1;
+    c.t.scale = 6;  // 66 x 13 px for 30,000 disks: ~35 a pixel, radius ~0.02 px
+    c.px = QSize(70, 24);
+    // In the frame's order neighbours share pixels (a packed pile), as in a real frame: sorted along x.
+    std::vector<std::size_t> order(f.x.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return f.x[a] < f.x[b]; });
+    gran::Frame g = f;
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      g.x[i] = f.x[order[i]];
+      g.z[i] = f.z[order[i]];
+    }
+    for (const ColorMode mode : {ColorMode::Plain, ColorMode::Speed}) {
+      ViewStyle st;
+      st.mode = mode;
+      for (const gran::Frame* fr : {&f, &g}) {
+        std::size_t nRef = 0, nFused = 0;
+        const QImage ref = multiPass(*fr, st, c, &nRef), got = fused(*fr, st, c, &nFused);
+        QString where;
+        QVERIFY2(differingPixels(ref, got, &where) == 0, qPrintable(where));
+        QCOMPARE(nFused, nRef);
+        QVERIFY(nRef >= 30000);
+      }
+    }
   }
 
   void overlayStrips() {
