@@ -6,7 +6,9 @@
 #include <QAction>
 #include <QActionGroup>
 #include <QDockWidget>
+#include <QApplication>
 #include <QDoubleSpinBox>
+#include <QInputDialog>
 #include <QToolButton>
 #include <QMenu>
 #include <QPainter>
@@ -15,9 +17,11 @@
 #include <QStatusBar>
 #include <QSettings>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 
 #include <algorithm>
 
@@ -312,6 +316,90 @@ private slots:
              "csv=p=0", s.path});
     QVERIFY(p.waitForFinished(60000));
     QCOMPARE(QString::fromUtf8(p.readAllStandardOutput()).trimmed().toLongLong(), rec.framesWritten());
+  }
+
+  /// View > Timeline as a user drives it: "Keep older frames on disk" turns the spill on with the default budget,
+  /// "Disk budget..." asks for it in a dialog typed into key by key (a value below the range is refused, the last
+  /// one kept), unchecking turns it off, and the next window starts with what was chosen.
+  void theTimelineMenuSetsTheSpillAndRemembersIt() {
+    constexpr std::size_t MB = std::size_t(1) << 20;
+    QSettings().remove("timeline");
+    // Types into the dialog the next trigger opens and presses Return: `afterReturn` is what the box shows then
+    // ("" once the dialog closed). A dialog still open then gets a second Return (the value the box corrected
+    // to); one open after that is closed and fails the test, so that a wrong step never leaves it waiting.
+    QString afterReturn;
+    bool dialogClosed = false;
+    const auto typeIntoBudgetDialog = [&](const QString& keys) {
+      dialogClosed = false;
+      afterReturn = "(no dialog)";
+      QTimer::singleShot(0, [keys, &dialogClosed, &afterReturn] {
+        QInputDialog* d = nullptr;
+        for (int i = 0; i < 100 && !d; ++i, QTest::qWait(50))
+          d = qobject_cast<QInputDialog*>(QApplication::activeModalWidget());
+        if (!d) return;
+        auto* box = d->findChild<QSpinBox*>();
+        if (box && d->intMinimum() == 64) {  // MB: the range the dialog allows
+          box->setFocus();
+          box->selectAll();
+          QTest::keyClick(box, Qt::Key_Backspace);
+          QTest::keyClicks(box, keys);
+          QTest::keyClick(box, Qt::Key_Return);
+          QTest::qWait(50);
+          afterReturn = d->isVisible() ? box->text() : QString();
+          if (d->isVisible()) QTest::keyClick(box, Qt::Key_Return);
+          QTest::qWait(50);
+        }
+        dialogClosed = !d->isVisible();
+        if (!dialogClosed) d->reject();
+      });
+    };
+    {
+      AppOptions o;
+      o.preset = "smoke";
+      o.paused = true;
+      MainWindow w(o);
+      w.show();
+      QVERIFY(QTest::qWaitForWindowExposed(&w));
+      SimController* c = w.controller();
+      QAction* spill = w.actionTable()->action("timelineSpill");
+      QAction* budget = w.actionTable()->action("timelineSpillBudget");
+      QVERIFY(spill && budget);
+      QVERIFY(w.actionTable()->menu("&View/&Timeline")->actions().contains(spill));
+      QVERIFY(!spill->isChecked());
+      QCOMPARE(c->timeline().spillCap(), std::size_t(0));
+
+      spill->trigger();
+      QVERIFY(spill->isChecked());
+      QCOMPARE(c->timeline().spillCap(), 2048 * MB);
+      QCOMPARE(QSettings().value("timeline/spill").toBool(), true);
+
+      typeIntoBudgetDialog("512");
+      budget->trigger();
+      QVERIFY2(dialogClosed, "Return did not close the budget dialog");
+      QCOMPARE(afterReturn, QString());  // a valid value: one Return closes it
+      QCOMPARE(c->timeline().spillCap(), 512 * MB);
+      QCOMPARE(QSettings().value("timeline/spillMB").toInt(), 512);
+
+      typeIntoBudgetDialog("10");  // below 64 MB: Return puts the last value back, the dialog stays open
+      budget->trigger();
+      QCOMPARE(afterReturn, QString("512"));
+      QVERIFY2(dialogClosed, "a second Return did not close the budget dialog");
+      QCOMPARE(c->timeline().spillCap(), 512 * MB);
+      QCOMPARE(QSettings().value("timeline/spillMB").toInt(), 512);
+
+      spill->trigger();
+      QVERIFY(!spill->isChecked());
+      QCOMPARE(c->timeline().spillCap(), std::size_t(0));
+      QCOMPARE(QSettings().value("timeline/spill").toBool(), false);
+      spill->trigger();  // on again: the next window starts with it
+    }
+    AppOptions o;
+    o.preset = "smoke";
+    o.paused = true;
+    MainWindow w(o);
+    QVERIFY(w.actionTable()->action("timelineSpill")->isChecked());
+    QCOMPARE(w.controller()->timeline().spillCap(), 512 * MB);
+    QSettings().remove("timeline");
   }
 
   /// docs/gui-screenshots: timeline, inspector, lessons, presentation mode (run under a 1280x720 screen).
