@@ -114,7 +114,7 @@ void MainWindow::buildClassroom() {
   // over time (and between runs).
   // Action tables, one action per line (as in main_window_menus.cpp).
   // clang-format off
-  const QString scales = "&View/&Scales";
+  const QString scales = "&View/Sc&ales";
   m_actions->menu(scales)->setToolTipsVisible(true);
   m_actions->add({
       {scales, "&Auto per frame", {}, [this] { setLockedScales(0, 0); },
@@ -157,7 +157,7 @@ void MainWindow::buildClassroom() {
   // --- View > Timeline: the frames beyond the memory budget go to disk instead of being dropped (off by
   // default; timeline_spill.hpp), up to a budget in MB; both remembered ---
   FrameSpill::removeStale();  // the folders of an app that ended without removing its own (a crash)
-  const QString tl = "&View/&Timeline";
+  const QString tl = "&View/Tim&eline";
   m_actions->menu(tl)->setToolTipsVisible(true);
   QAction* spill = m_actions->add(
       {tl,
@@ -210,7 +210,7 @@ void MainWindow::buildClassroom() {
   m_actions->add({"&Export", "-"});
   QAction* rec = m_actions->add(
       {"&Export",
-       "Record &video\xe2\x80\xa6",
+       "&Record video\xe2\x80\xa6",
        QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_V),
        {},
        "Record the view with its overlays to MP4 (" + VideoEncoder::mp4Codec() + ") or GIF; again to stop",

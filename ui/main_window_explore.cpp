@@ -25,7 +25,7 @@ void MainWindow::buildExploreMenu() {
   addDockWidget(Qt::BottomDockWidgetArea, m_regimeDock);
   if (m_plotDock) tabifyDockWidget(m_plotDock, m_regimeDock);
   m_regimeDock->hide();  // until asked for (restoreState may show it again)
-  m_actions->add({"&Explore",
+  m_actions->add({"E&xplore",
                   QString("&Regime map") + "\xe2\x80\xa6",
                   {},
                   [this] {

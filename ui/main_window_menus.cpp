@@ -123,7 +123,7 @@ void MainWindow::buildSimulationMenu() {
 
 void MainWindow::buildViewMenu() {
   const QString view = "&View";
-  const char* colours[] = {"&Plain (paper style)", "By &speed", "By &cluster", "By s&pin"};
+  const char* colours[] = {"&Plain (paper style)", "By &speed", "By &cluster", "By sp&in"};
   const char* said[] = {"plain (paper style)", "by speed", "by cluster", "by spin"};
   for (int i = 0; i < 4; ++i)
     m_actions->add({view + "/&Colour", colours[i], QKeySequence(Qt::Key_1 + i),
@@ -172,7 +172,7 @@ void MainWindow::buildViewMenu() {
       {view, "-"},
   });
   for (int i = 0; i < 2; ++i)
-    m_actions->add({view + "/&Theme", i == 0 ? "&Light" : "&Dark", {},
+    m_actions->add({view + "/T&heme", i == 0 ? "&Light" : "&Dark", {},
                     [this, i] { setTheme(i == 0 ? Theme::Light : Theme::Dark); }, {}, "theme", false, i == 0, i});
   m_actions->add({view, "&Presentation mode", Qt::Key_F11,
                   [this] { togglePresentation(m_actions->action("presentation")->isChecked()); },
@@ -181,7 +181,7 @@ void MainWindow::buildViewMenu() {
   m_actions->place(view, m_controlDock->toggleViewAction());
   m_actions->place(view, m_plotDock->toggleViewAction());
   QAction* profile = m_profileDock->toggleViewAction();
-  profile->setText("Step &profile");
+  profile->setText("Step p&rofile");
   profile->setToolTip("Where the step's time goes: predictor, neighbours, pair loop, corrector, guard, clusters");
   m_actions->place(view, profile);
 }
@@ -216,7 +216,7 @@ void MainWindow::buildExportMenu() {
       {exp, dots("Snapshot as &SVG"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E),
        saveTo("Snapshot as SVG", "SVG image (*.svg)", "svg", [x](const QString& f) { return x->snapshotSvg(f); })},
       {exp, "-"},
-      {exp, dots("Height &profiles as CSV"), {},
+      {exp, dots("&Height profiles as CSV"), {},
        saveTo("Height profiles", "CSV (*.csv)", "csv", [x](const QString& f) { return x->profileCsv(f); })},
       {exp, dots("&Energy series as CSV"), {},
        saveTo("Energy series", "CSV (*.csv)", "csv", [x](const QString& f) { return x->energyCsv(f); })},
@@ -228,7 +228,7 @@ void MainWindow::buildExportMenu() {
        saveTo("LAMMPS dump", "LAMMPS dump (*.dump)", "dump", [x](const QString& f) { return x->stateFile(SF::LammpsDump, f); })},
       {exp, dots("Snapshot as &VTP (ParaView)"), {},
        saveTo("VTK PolyData", "VTK PolyData (*.vtp)", "vtp", [x](const QString& f) { return x->stateFile(SF::Vtp, f); })},
-      {exp, dots("LAMMPS &deck (data file, input, run.sh)"), {}, [this] {
+      {exp, dots("&LAMMPS deck (data file, input, run.sh)"), {}, [this] {
          bool ok = false;
          const int steps = QInputDialog::getInt(this, "LAMMPS deck", "Steps for LAMMPS to run from the current state:",
                                                 100000, 0, 2000000000, 1000, &ok);

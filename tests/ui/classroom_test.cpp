@@ -364,7 +364,7 @@ private slots:
       QAction* spill = w.actionTable()->action("timelineSpill");
       QAction* budget = w.actionTable()->action("timelineSpillBudget");
       QVERIFY(spill && budget);
-      QVERIFY(w.actionTable()->menu("&View/&Timeline")->actions().contains(spill));
+      QVERIFY(w.actionTable()->menu("&View/Tim&eline")->actions().contains(spill));
       QVERIFY(!spill->isChecked());
       QCOMPARE(c->timeline().spillCap(), std::size_t(0));
 

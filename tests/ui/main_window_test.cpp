@@ -6,6 +6,10 @@
 #include <QComboBox>
 #include <QFile>
 #include <QImage>
+#include <QMap>
+#include <QMenu>
+#include <QMenuBar>
+#include <QRegularExpression>
 #include <QSlider>
 #include <QTemporaryDir>
 #include <QTest>
@@ -182,7 +186,7 @@ private slots:
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     QAction* toggle = nullptr;
     for (QAction* a : w.findChildren<QAction*>())
-      if (a->text() == "Step &profile") toggle = a;
+      if (a->text() == "Step p&rofile") toggle = a;
     QVERIFY(toggle);
     toggle->trigger();  // View > Step profile
     auto* panel = w.findChild<StepProfilePanel*>();
@@ -217,6 +221,36 @@ private slots:
                qPrintable(f->metaObject()->className() + QString(" ") + f->toolTip()));
     }
     QVERIFY(fields >= 5);
+  }
+
+  // Keyboard users open a menu with Alt+letter and pick an item by its underlined letter: within one menu (the
+  // menu bar included) two items with the same letter only cycle the highlight and neither runs (found under
+  // Xvfb: View had &Tilted, &Theme and &Timeline, so Alt+V, T never reached the theme).
+  void everyMenuHasDistinctMnemonics() {
+    AppOptions o;
+    o.preset = "smoke";
+    o.paused = true;
+    MainWindow w(o);
+    int menus = 0;
+    QStringList clashes;
+    const auto check = [&](const QList<QAction*>& items, const QString& where, const auto& self) -> void {
+      ++menus;
+      QMap<QChar, QString> seen;
+      for (QAction* a : items) {
+        if (a->isSeparator() || !a->isVisible()) continue;
+        const QString t = a->text();
+        const qsizetype amp = t.indexOf(QRegularExpression("&[^&]"));
+        if (amp >= 0) {
+          const QChar c = t.at(amp + 1).toLower();
+          if (seen.contains(c)) clashes << where + ": '" + seen.value(c) + "' and '" + t + "' share &" + c;
+          seen.insert(c, t);
+        }
+        if (QMenu* m = a->menu()) self(m->actions(), where + " > " + QString(t).remove('&'), self);
+      }
+    };
+    check(w.menuBar()->actions(), "menu bar", check);
+    QVERIFY2(clashes.isEmpty(), qPrintable(clashes.join("\n")));
+    QVERIFY(menus >= 8);
   }
 
   // The view uploads instances only when something changed, and the level of detail follows the zoom.
