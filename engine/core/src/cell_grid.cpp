@@ -44,13 +44,26 @@ void CellGrid::build(const double* x, const double* z, std::size_t n, double L, 
   for (std::size_t i = 0; i < n; ++i) m_items[fill[m_cellOf[i]]++] = static_cast<std::uint32_t>(i);
 }
 
-void PairRows::assign(std::size_t rows, const std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs) {
+int CellGrid::cellAtRank(std::size_t k) const {
+  // m_start is non-decreasing: the first cell c with m_start[c] >= k.
+  const auto it = std::lower_bound(m_start.begin(), m_start.end() - 1, static_cast<std::uint32_t>(k));
+  return static_cast<int>(it - m_start.begin());
+}
+
+void PairRows::assign(std::size_t rows, const Pairs& pairs) { assign(rows, std::vector<const Pairs*>{&pairs}); }
+
+void PairRows::assign(std::size_t rows, const std::vector<const Pairs*>& parts) {
   start.assign(rows + 1, 0);
-  for (const auto& p : pairs) ++start[p.first + 1];
+  std::size_t total = 0;
+  for (const Pairs* part : parts) {
+    total += part->size();
+    for (const auto& p : *part) ++start[p.first + 1];
+  }
   for (std::size_t r = 0; r < rows; ++r) start[r + 1] += start[r];
-  items.resize(pairs.size());
+  items.resize(total);
   std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-  for (const auto& p : pairs) items[fill[p.first]++] = p.second;
+  for (const Pairs* part : parts)
+    for (const auto& p : *part) items[fill[p.first]++] = p.second;
 }
 
 }  // namespace gran::detail

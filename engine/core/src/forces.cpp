@@ -30,6 +30,9 @@ using detail::SlotInput;
 using detail::SlotOutput;
 
 constexpr int kChunk = Simulation::Impl::kForceChunk;
+// Blocks of chunks per thread in the threaded force pass (see forcePass): more than one, so that a thread
+// the OS deschedules on a busy machine holds up only its current block, the others taking the rest.
+constexpr int kBlocksPerThread = 4;
 
 using Sums = Simulation::Impl::ForceSums;
 
@@ -245,7 +248,8 @@ void forcePass(Simulation::Impl& m, const std::function<void(std::size_t, std::s
   // unless `local` is false (a boundary chunk of the threaded pass). The values are the same either way.
   // One buffer per block (m.slotScratch): a block's chunks run one after another on one thread.
   using Scratch = Simulation::Impl::SlotScratch;
-  m.slotScratch.resize(static_cast<std::size_t>(pool ? std::max(1, std::min(pool->size(), chunks)) : 1));
+  const int blocks = pool ? std::max(1, std::min(pool->size() * kBlocksPerThread, chunks)) : 1;
+  m.slotScratch.resize(static_cast<std::size_t>(blocks));
   struct Views {
     SlotOutput outM, outF;
     OwnSlots own;
@@ -308,8 +312,9 @@ void forcePass(Simulation::Impl& m, const std::function<void(std::size_t, std::s
     // block sweeps its chunks as above (phase B). A non-boundary chunk's partners all lie in its own block,
     // ahead of the sweep, and every reaction a chunk needs comes from its own block (swept before it) or from
     // an earlier block's boundary chunks (phase A). Which chunks are boundary chunks depends on the thread
-    // count; what each chunk computes, and the order of every sum, do not.
-    const int blocks = std::min(pool->size(), chunks);
+    // count; what each chunk computes, and the order of every sum, do not. There are kBlocksPerThread blocks
+    // per thread: each thread starts on its own run of blocks and takes the unstarted blocks of a thread the
+    // OS has descheduled (thread_pool.hpp), which one block per thread could not.
     auto blockBegin = [&](int t) { return static_cast<int>(static_cast<long long>(chunks) * t / blocks); };
     std::vector<char>& early = m.chunkEarly;
     early.assign(static_cast<std::size_t>(chunks), 0);

@@ -76,64 +76,89 @@ void Simulation::Impl::rebuildNeighbours(bool fromReference) {
   const double cell = std::max(2.0 * rMaxAll, 2.0 * clusterReach * c.rMax) + skinAbs;
   const double L = s.length, hL = 0.5 * L;
   grid.build(allX.data(), allZ.data(), allX.size(), L, cell);
-
-  pairScratch.clear();
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> fixedPairs, clusterPairs;
+  // Candidates per piece of the grid (consecutive cell ranges holding about equal numbers of points), on the
+  // pool from kMinParallelDisks: each piece's pairs come out in forEachCandidate's order, and the rows are
+  // assigned from the pieces in piece order, so the rows are the same for any number of pieces (threads).
+  detail::ThreadPool* pool = stepPool();
+  const int pieces = pool ? std::min(grid.cells(), kRebuildPiecesPerThread * pool->size()) : 1;
+  rebuildPieces.resize(static_cast<std::size_t>(pieces));
+  const std::size_t points = allX.size();
   const auto un = static_cast<std::uint32_t>(n);
-  grid.forEachCandidate([&](std::uint32_t a, std::uint32_t b) {
-    if (a >= un && b >= un) return;  // bed-bed pairs never interact
-    if (a > b) std::swap(a, b);      // a is mobile
-    const double ra = c.radius[a];
-    const double rb = b < un ? c.radius[b] : s.fixR[gridFixed[b - un]];
-    const double dx = minImage(allX[a] - allX[b], L, hL), dz = allZ[a] - allZ[b];
-    // Pairs that can touch before the next rebuild go to the force rows; mobile pairs beyond that but within
-    // the cluster distance go to the cluster rows only (the force pass would evaluate them for nothing).
-    const double d2 = dx * dx + dz * dz;
-    const double contactCut = ra + rb + skinAbs;
-    if (d2 < contactCut * contactCut) {
-      if (b < un)
-        pairScratch.emplace_back(a, b);
-      else
-        fixedPairs.emplace_back(a, gridFixed[b - un]);
-      return;
-    }
-    const double clusterCut = clusterReach * (ra + rb) + skinAbs;
-    if (b < un && d2 < clusterCut * clusterCut) clusterPairs.emplace_back(a, b);
+  detail::runChunks(pool, pieces, [&](int k) {
+    RebuildPiece& out = rebuildPieces[static_cast<std::size_t>(k)];
+    out.mobile.clear();
+    out.fixed.clear();
+    out.cluster.clear();
+    const int c0 = grid.cellAtRank(points * static_cast<std::size_t>(k) / static_cast<std::size_t>(pieces));
+    const int c1 = k + 1 == pieces
+                       ? grid.cells()
+                       : grid.cellAtRank(points * static_cast<std::size_t>(k + 1) / static_cast<std::size_t>(pieces));
+    grid.forEachCandidateInCells(c0, c1, [&](std::uint32_t a, std::uint32_t b) {
+      if (a >= un && b >= un) return;  // bed-bed pairs never interact
+      if (a > b) std::swap(a, b);      // a is mobile
+      const double ra = c.radius[a];
+      const double rb = b < un ? c.radius[b] : s.fixR[gridFixed[b - un]];
+      const double dx = minImage(allX[a] - allX[b], L, hL), dz = allZ[a] - allZ[b];
+      // Pairs that can touch before the next rebuild go to the force rows; mobile pairs beyond that but within
+      // the cluster distance go to the cluster rows only (the force pass would evaluate them for nothing).
+      const double d2 = dx * dx + dz * dz;
+      const double contactCut = ra + rb + skinAbs;
+      if (d2 < contactCut * contactCut) {
+        if (b < un)
+          out.mobile.emplace_back(a, b);
+        else
+          out.fixed.emplace_back(a, gridFixed[b - un]);
+        return;
+      }
+      const double clusterCut = clusterReach * (ra + rb) + skinAbs;
+      if (b < un && d2 < clusterCut * clusterCut) out.cluster.emplace_back(a, b);
+    });
   });
-  nbMobile.assign(static_cast<std::size_t>(n), pairScratch);
-  // Partners in ascending order: deterministic, cache-friendlier, and the cluster keys come out sorted.
-  for (int i = 0; i < n; ++i)
-    std::sort(nbMobile.items.begin() + nbMobile.start[i], nbMobile.items.begin() + nbMobile.start[i + 1]);
-  nbFixed.assign(static_cast<std::size_t>(n), fixedPairs);
-  nbCluster.assign(static_cast<std::size_t>(n), clusterPairs);
-  for (int i = 0; i < n; ++i)
-    std::sort(nbCluster.items.begin() + nbCluster.start[i], nbCluster.items.begin() + nbCluster.start[i + 1]);
-  // Owners per slot, for the force pass's loop over slots.
-  auto owners = [n](const detail::PairRows& rows, std::vector<std::uint32_t>& out) {
-    out.resize(rows.items.size());
-    for (int i = 0; i < n; ++i)
-      for (std::uint32_t k = rows.start[i]; k < rows.start[i + 1]; ++k) out[k] = static_cast<std::uint32_t>(i);
-  };
-  owners(nbMobile, mobileOwner);
-  owners(nbFixed, fixedOwner);
-  // Incoming slots: for each partner j, the slots k of pairs (i, j) in ascending i (rows are visited in order).
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> incoming;
-  incoming.reserve(nbMobile.items.size());
-  for (int i = 0; i < n; ++i)
-    for (std::uint32_t k = nbMobile.start[i]; k < nbMobile.start[i + 1]; ++k)
-      incoming.emplace_back(nbMobile.items[k], k);
-  nbIncoming.assign(static_cast<std::size_t>(n), incoming);
-  owners(nbIncoming, incomingRow);
-  // Per chunk of the force pass, the last chunk that holds a partner of one of its disks (rows are sorted, so
-  // a row's last item is its largest partner): the threaded force pass evaluates chunks reaching into the
-  // next thread's block first (forces.cpp).
+  std::vector<const detail::PairRows::Pairs*> mobileParts, fixedParts, clusterParts;
+  for (const RebuildPiece& piece : rebuildPieces) {
+    mobileParts.push_back(&piece.mobile);
+    fixedParts.push_back(&piece.fixed);
+    clusterParts.push_back(&piece.cluster);
+  }
+  nbMobile.assign(static_cast<std::size_t>(n), mobileParts);
+  nbFixed.assign(static_cast<std::size_t>(n), fixedParts);
+  nbCluster.assign(static_cast<std::size_t>(n), clusterParts);
+  // Per chunk of the force pass's rows (on the pool; each row is its own): partners in ascending order
+  // (deterministic, cache-friendlier, and the cluster keys come out sorted), the owner of every slot for the
+  // force pass's loop over slots, and the last chunk that holds a partner of one of the chunk's disks (a
+  // sorted row's last item is its largest partner): the threaded force pass evaluates chunks reaching into the
+  // next block first (forces.cpp).
+  mobileOwner.resize(nbMobile.items.size());
+  fixedOwner.resize(nbFixed.items.size());
   const int chunks = (n + kForceChunk - 1) / kForceChunk;
   chunkReach.assign(static_cast<std::size_t>(chunks), 0);
-  for (int ch = 0; ch < chunks; ++ch) {
+  detail::runChunks(pool, chunks, [&](int ch) {
     std::uint32_t last = 0;
-    for (int i = ch * kForceChunk, e = std::min(n, (ch + 1) * kForceChunk); i < e; ++i)
-      if (nbMobile.start[i + 1] > nbMobile.start[i]) last = std::max(last, nbMobile.items[nbMobile.start[i + 1] - 1]);
+    for (int i = ch * kForceChunk, e = std::min(n, (ch + 1) * kForceChunk); i < e; ++i) {
+      const std::uint32_t m0 = nbMobile.start[i], m1 = nbMobile.start[i + 1];
+      std::sort(nbMobile.items.begin() + m0, nbMobile.items.begin() + m1);
+      std::sort(nbCluster.items.begin() + nbCluster.start[i], nbCluster.items.begin() + nbCluster.start[i + 1]);
+      for (std::uint32_t k = m0; k < m1; ++k) mobileOwner[k] = static_cast<std::uint32_t>(i);
+      for (std::uint32_t k = nbFixed.start[i]; k < nbFixed.start[i + 1]; ++k)
+        fixedOwner[k] = static_cast<std::uint32_t>(i);
+      if (m1 > m0) last = std::max(last, nbMobile.items[m1 - 1]);
+    }
     chunkReach[static_cast<std::size_t>(ch)] = std::max(ch, static_cast<int>(last / kForceChunk));
+  });
+  // Incoming slots: for each partner j, the slots k of pairs (i, j) in ascending i (rows are visited in
+  // order), and the row (j) of each entry; a transposition of nbMobile, counted and filled in place.
+  nbIncoming.start.assign(static_cast<std::size_t>(n) + 1, 0);
+  for (const std::uint32_t j : nbMobile.items) ++nbIncoming.start[j + 1];
+  for (int j = 0; j < n; ++j) nbIncoming.start[j + 1] += nbIncoming.start[j];
+  nbIncoming.items.resize(nbMobile.items.size());
+  incomingRow.resize(nbMobile.items.size());
+  {
+    std::vector<std::uint32_t> fill(nbIncoming.start.begin(), nbIncoming.start.end() - 1);
+    for (std::uint32_t k = 0; k < nbMobile.items.size(); ++k) {
+      const std::uint32_t j = nbMobile.items[k], q = fill[j]++;
+      nbIncoming.items[q] = k;
+      incomingRow[q] = j;
+    }
   }
   listValid = true;
 }
