@@ -79,12 +79,12 @@ void Simulation::Impl::rebuildNeighbours(bool fromReference) {
   // Candidates per piece of the grid (consecutive cell ranges holding about equal numbers of points), on the
   // pool from kMinParallelDisks: each piece's pairs come out in forEachCandidate's order, and the rows are
   // assigned from the pieces in piece order, so the rows are the same for any number of pieces (threads).
-  detail::ThreadPool* pool = stepPool();
-  const int pieces = pool ? std::min(grid.cells(), kRebuildPiecesPerThread * pool->size()) : 1;
+  detail::ThreadPool* workers = stepPool();
+  const int pieces = workers ? std::min(grid.cells(), kRebuildPiecesPerThread * workers->size()) : 1;
   rebuildPieces.resize(static_cast<std::size_t>(pieces));
   const std::size_t points = allX.size();
   const auto un = static_cast<std::uint32_t>(n);
-  detail::runChunks(pool, pieces, [&](int k) {
+  detail::runChunks(workers, pieces, [&](int k) {
     RebuildPiece& out = rebuildPieces[static_cast<std::size_t>(k)];
     out.mobile.clear();
     out.fixed.clear();
@@ -132,7 +132,7 @@ void Simulation::Impl::rebuildNeighbours(bool fromReference) {
   fixedOwner.resize(nbFixed.items.size());
   const int chunks = (n + kForceChunk - 1) / kForceChunk;
   chunkReach.assign(static_cast<std::size_t>(chunks), 0);
-  detail::runChunks(pool, chunks, [&](int ch) {
+  detail::runChunks(workers, chunks, [&](int ch) {
     std::uint32_t last = 0;
     for (int i = ch * kForceChunk, e = std::min(n, (ch + 1) * kForceChunk); i < e; ++i) {
       const std::uint32_t m0 = nbMobile.start[i], m1 = nbMobile.start[i + 1];
