@@ -110,11 +110,14 @@ struct Simulation::Impl {
   bool listValid = false;
   detail::CellGrid grid;
   std::vector<double> allX, allZ;  // scratch for grid builds
-  struct RebuildPiece {  // the candidates of one piece of the grid (rebuildNeighbours)
+  // The candidates of one piece of the grid in a rebuild (rebuildNeighbours), kRebuildPiecesPerThread
+  // pieces per thread.
+  struct RebuildPiece {
     detail::PairRows::Pairs mobile, fixed, cluster;
   };
   std::vector<RebuildPiece> rebuildPieces;
-  static constexpr int kRebuildPiecesPerThread = 4;  // pieces of the grid per thread in a rebuild
+  static constexpr int kRebuildPiecesPerThread = 4;
+
   std::vector<double> vx, vz, om;  // velocities where forces are evaluated
   std::vector<double> fx, fz, tq;  // forces [N], torques [N m]
   double maxXi = 0;                // largest overlap of the last force pass [m]
