@@ -171,6 +171,39 @@ namespace {
 // Obstacles are part of the scenario (issue 13: the GUI's Shift+click obstacles were lost by Save scenario and
 // Reset): addFixedDisk and removeFixedDiskAt keep params().obstacles, the scenario file (version 2) carries
 // them, and a run built from it has the same fixed disks, with the lattice lifted clear of them.
+// The lift tests each disk against the fixed disks of its own column only (simulation.cpp resolveOverlaps):
+// obstacles across the periodic seam, a large one reaching over many columns, and one on a disk, each placed on
+// a lattice with no contact yet, leave no disk overlapping any fixed disk (checked here against all of them,
+// through the minimum image) and none overlapping another.
+TEST(Interaction, ObstaclesAtTheSeamAndLargeOnesLiftEveryDiskTheyTouch) {
+  SimParams p;  // the paper's chute: a rough bed
+  p.n = 200;
+  Simulation sim(p);
+  const double L = sim.length(), R = p.radius;
+  sim.addFixedDisk(0.3 * R, sim.disk(0).z, 2 * R);              // straddles x = 0
+  sim.addFixedDisk(L - 0.2 * R, sim.disk(5).z + R, R);          // straddles x = L
+  sim.addFixedDisk(0.5 * L, sim.disk(100).z, 30 * R);           // reaches over many columns
+  sim.addFixedDisk(sim.disk(150).x, sim.disk(150).z, 0.5 * R);  // right on a disk
+  const auto minImage = [L](double dx) { return dx - L * std::round(dx / L); };
+  const auto fixed = sim.fixedDisks();
+  int tested = 0;
+  for (int i = 0; i < sim.mobileCount(); ++i) {
+    const DiskState a = sim.disk(i);
+    for (std::size_t k = static_cast<std::size_t>(sim.bedDiskCount()); k < fixed.size(); ++k) {
+      const double dx = minImage(a.x - fixed[k].x), dz = a.z - fixed[k].z;
+      EXPECT_GE(std::hypot(dx, dz), (a.radius + fixed[k].radius) * (1 - 1e-12)) << "disk " << i << " obstacle " << k;
+      ++tested;
+    }
+    for (int j = 0; j < i; ++j) {
+      const DiskState b = sim.disk(j);
+      EXPECT_GE(std::hypot(minImage(a.x - b.x), a.z - b.z), (a.radius + b.radius) * (1 - 1e-12)) << i << " " << j;
+    }
+  }
+  EXPECT_EQ(tested, 4 * sim.mobileCount());
+  EXPECT_LT(sim.energies().elastic, 1e-9);
+  ASSERT_TRUE(sim.step(200).ok);
+}
+
 TEST(Interaction, ObstaclesArePartOfTheScenarioAndARunBuiltFromItHasThem) {
   SimParams p;  // the paper's chute: a rough bed, the lattice
   p.n = 40;

@@ -362,16 +362,46 @@ void Simulation::Impl::resolveOverlaps(double allowed) {
   for (int i = 0; i < n; ++i) order[i] = i;
   std::sort(order.begin(), order.end(), [&](int a, int b) { return s.Z[0][a] < s.Z[0][b]; });
   const double L = s.length, hL = 0.5 * L;
-  // Placed disks binned by x column for a cheap search.
+  // Placed disks binned by x column (each sorted by height) for a cheap search.
   const double cell = 2 * c.rMax + 2 * p.radius;
   // At most 4 n + 16 columns: wider columns only make the search slower, never different (max is exact).
   const int cols = static_cast<int>(clampedFloor(L / cell, 1, 4LL * n + 16));
   std::vector<std::vector<int>> column(static_cast<std::size_t>(cols));
   auto colOf = [&](double x) { return static_cast<int>(clampedFloor(x / L * cols, 0, cols - 1)); };
+  // Fixed disks binned too, each into every column a mobile disk it can touch may lie in (reach fixR + rMax,
+  // plus a column either side for round-off at the edges): a disk then tests only its own column's fixed
+  // disks, and the placed disks of three columns only near its height. Before, every disk tested every fixed
+  // disk and every placed disk of three columns: at 1,000,000 disks one obstacle (Shift+click) cost 2 s, all
+  // of it here (perf). Only candidates the exact test rejects are skipped, and `need` is a maximum, so the lift
+  // is the same to the bit.
+  // A placed disk j can push disk i only from |z_i - z_j| < D = r_i + r_j - allowed.
+  const auto reachZ = [&](double ri) { return ri + c.rMax + std::max(0.0, -allowed); };
+  std::vector<std::vector<int>> fixedColumn(static_cast<std::size_t>(cols));
+  const double colWidth = L / cols;
+  for (std::size_t k = 0; k < s.fixR.size(); ++k) {
+    const double reach = s.fixR[k] + c.rMax;
+    const long long span = 2 * static_cast<long long>(std::ceil(reach / colWidth)) + 3;
+    const int c0 = colOf(s.fixX[k]);
+    if (span >= cols) {
+      for (auto& col : fixedColumn) col.push_back(static_cast<int>(k));
+      continue;
+    }
+    const int half = static_cast<int>(span / 2);
+    for (int d = -half; d <= half; ++d)
+      fixedColumn[static_cast<std::size_t>(((c0 + d) % cols + cols) % cols)].push_back(static_cast<int>(k));
+  }
   for (const int i : order) {
     double& zi = s.Z[0][i];
     const double xi = s.X[0][i], ri = c.radius[i];
-    for (int pass = 0; pass < 4; ++pass) {
+    const int cx = colOf(xi);
+    // Lifted over one disk, a disk may land in another: repeat until it overlaps none. Each pass puts it exactly
+    // on top of a different candidate, strictly higher, so there are at most as many passes as candidates
+    // (four passes, as before, left disks stacked into one another over a large obstacle).
+    std::size_t candidates = fixedColumn[static_cast<std::size_t>(cx)].size() + 1;
+    for (int d = -1; d <= 1; ++d)
+      if (cols >= 3 || d == 0)
+        candidates += column[static_cast<std::size_t>(cols < 3 ? cx : (cx + d + cols) % cols)].size();
+    for (std::size_t pass = 0; pass < candidates; ++pass) {
       double need = zi;
       auto push = [&](double xj, double zj, double rj) {
         const double D = ri + rj - allowed;
@@ -381,17 +411,22 @@ void Simulation::Impl::resolveOverlaps(double allowed) {
         if (dx * dx + dz * dz >= D * D) return;
         need = std::max(need, zj + std::sqrt(D * D - dx * dx));
       };
-      for (std::size_t k = 0; k < s.fixR.size(); ++k) push(s.fixX[k], s.fixZ[k], s.fixR[k]);
-      const int cx = colOf(xi);
+      for (const int k : fixedColumn[static_cast<std::size_t>(cx)]) push(s.fixX[k], s.fixZ[k], s.fixR[k]);
       for (int d = -1; d <= 1; ++d) {
         const int cc = cols < 3 ? cx : (cx + d + cols) % cols;
         if (cols < 3 && d != 0) continue;
-        for (const int j : column[cc]) push(s.X[0][j], s.Z[0][j], c.radius[j]);
+        // Only the placed disks within reach in z: the exact test rejects every other one.
+        const auto& col = column[static_cast<std::size_t>(cc)];
+        auto j =
+            std::lower_bound(col.begin(), col.end(), zi - reachZ(ri), [&](int a, double z) { return s.Z[0][a] < z; });
+        for (; j != col.end() && s.Z[0][*j] <= zi + reachZ(ri); ++j) push(s.X[0][*j], s.Z[0][*j], c.radius[*j]);
       }
       if (need <= zi) break;
       zi = need;
     }
-    column[colOf(xi)].push_back(i);
+    // Each column stays sorted by height: a lifted disk may rise above disks placed after it started lower.
+    auto& col = column[static_cast<std::size_t>(cx)];
+    col.insert(std::upper_bound(col.begin(), col.end(), zi, [&](double z, int a) { return z < s.Z[0][a]; }), i);
   }
 }
 
