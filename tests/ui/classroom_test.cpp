@@ -37,6 +37,7 @@
 #include "timeline_bar.hpp"
 #include "video_recorder.hpp"
 #include "viewport_widget.hpp"
+#include "window_fixture.hpp"
 
 using namespace ui;
 
@@ -75,9 +76,7 @@ private slots:
   }
 
   void scrubMarkAndContinue() {
-    AppOptions o;
-    o.preset = "smoke";
-    o.paused = true;
+    AppOptions o = test::pausedPreset("smoke");
     MainWindow w(o);
     w.resize(1280, 720);
     w.show();
@@ -120,9 +119,7 @@ private slots:
   }
 
   void replayPlaysTheHistory() {
-    AppOptions o;
-    o.preset = "smoke";
-    o.paused = true;
+    AppOptions o = test::pausedPreset("smoke");
     MainWindow w(o);
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
@@ -240,9 +237,7 @@ private slots:
   /// Issue 13 at 1280x720: the Lessons dock used to open as a third column on the right and narrowed the view;
   /// it is a tab beside the Controls now, so the view keeps its width.
   void theLessonsDockDoesNotNarrowTheView() {
-    AppOptions o;
-    o.preset = "smoke";
-    o.paused = true;
+    AppOptions o = test::pausedPreset("smoke");
     o.size = QSize(1280, 720);
     MainWindow w(o);
     w.show();
@@ -263,9 +258,7 @@ private slots:
   }
 
   void thePapersTimeStepBlowsUpAndTheHistoryStays() {
-    AppOptions o;
-    o.preset = "smoke";
-    o.paused = true;
+    AppOptions o = test::pausedPreset("smoke");
     MainWindow w(o);
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
@@ -354,9 +347,7 @@ private slots:
       });
     };
     {
-      AppOptions o;
-      o.preset = "smoke";
-      o.paused = true;
+      AppOptions o = test::pausedPreset("smoke");
       MainWindow w(o);
       w.show();
       QVERIFY(QTest::qWaitForWindowExposed(&w));
@@ -393,9 +384,7 @@ private slots:
       QCOMPARE(QSettings().value("timeline/spill").toBool(), false);
       spill->trigger();  // on again: the next window starts with it
     }
-    AppOptions o;
-    o.preset = "smoke";
-    o.paused = true;
+    AppOptions o = test::pausedPreset("smoke");
     MainWindow w(o);
     QVERIFY(w.actionTable()->action("timelineSpill")->isChecked());
     QCOMPARE(w.controller()->timeline().spillCap(), 512 * MB);
@@ -405,9 +394,7 @@ private slots:
   /// docs/gui-screenshots: timeline, inspector, lessons, presentation mode (run under a 1280x720 screen).
   void screenshots() {
     if (qEnvironmentVariable("CHUTE_SCREENSHOT_DIR").isEmpty()) QSKIP("CHUTE_SCREENSHOT_DIR not set");
-    AppOptions o;
-    o.preset = "demo";
-    o.paused = true;
+    AppOptions o = test::pausedPreset("demo");
     MainWindow w(o);
     w.resize(1280, 720);
     w.show();

@@ -24,6 +24,7 @@
 #include "sim_controller.hpp"
 #include "step_profile_panel.hpp"
 #include "viewport_widget.hpp"
+#include "window_fixture.hpp"
 
 using namespace ui;
 
@@ -207,9 +208,7 @@ private slots:
   // filter sees the wheel event; so no field of the window may keep that policy, whenever it was polished
   // (found under Xvfb: the wheel over the Controls panel changed N steps and the speed).
   void noFieldTakesFocusFromTheWheel() {
-    AppOptions o;
-    o.preset = "smoke";
-    o.paused = true;
+    AppOptions o = test::pausedPreset("smoke");
     MainWindow w(o);
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
@@ -227,9 +226,7 @@ private slots:
   // menu bar included) two items with the same letter only cycle the highlight and neither runs (found under
   // Xvfb: View had &Tilted, &Theme and &Timeline, so Alt+V, T never reached the theme).
   void everyMenuHasDistinctMnemonics() {
-    AppOptions o;
-    o.preset = "smoke";
-    o.paused = true;
+    AppOptions o = test::pausedPreset("smoke");
     MainWindow w(o);
     int menus = 0;
     QStringList clashes;
@@ -255,9 +252,7 @@ private slots:
 
   // The view uploads instances only when something changed, and the level of detail follows the zoom.
   void uploadsOnlyOnChangeAndLevelOfDetail() {
-    AppOptions o;
-    o.preset = "smoke";
-    o.paused = true;
+    AppOptions o = test::pausedPreset("smoke");
     MainWindow w(o);
     w.resize(1200, 800);
     w.show();
