@@ -6,7 +6,9 @@
 #include <QAction>
 #include <QActionGroup>
 #include <QDockWidget>
+#include <QApplication>
 #include <QDoubleSpinBox>
+#include <QInputDialog>
 #include <QToolButton>
 #include <QMenu>
 #include <QPainter>
@@ -15,9 +17,11 @@
 #include <QStatusBar>
 #include <QSettings>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 
 #include <algorithm>
 
@@ -33,6 +37,7 @@
 #include "timeline_bar.hpp"
 #include "video_recorder.hpp"
 #include "viewport_widget.hpp"
+#include "window_fixture.hpp"
 
 using namespace ui;
 
@@ -71,9 +76,7 @@ private slots:
   }
 
   void scrubMarkAndContinue() {
-    AppOptions o;
-    o.preset = "smoke";
-    o.paused = true;
+    AppOptions o = test::pausedPreset("smoke");
     MainWindow w(o);
     w.resize(1280, 720);
     w.show();
@@ -116,9 +119,7 @@ private slots:
   }
 
   void replayPlaysTheHistory() {
-    AppOptions o;
-    o.preset = "smoke";
-    o.paused = true;
+    AppOptions o = test::pausedPreset("smoke");
     MainWindow w(o);
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
@@ -236,9 +237,7 @@ private slots:
   /// Issue 13 at 1280x720: the Lessons dock used to open as a third column on the right and narrowed the view;
   /// it is a tab beside the Controls now, so the view keeps its width.
   void theLessonsDockDoesNotNarrowTheView() {
-    AppOptions o;
-    o.preset = "smoke";
-    o.paused = true;
+    AppOptions o = test::pausedPreset("smoke");
     o.size = QSize(1280, 720);
     MainWindow w(o);
     w.show();
@@ -259,9 +258,7 @@ private slots:
   }
 
   void thePapersTimeStepBlowsUpAndTheHistoryStays() {
-    AppOptions o;
-    o.preset = "smoke";
-    o.paused = true;
+    AppOptions o = test::pausedPreset("smoke");
     MainWindow w(o);
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
@@ -314,12 +311,90 @@ private slots:
     QCOMPARE(QString::fromUtf8(p.readAllStandardOutput()).trimmed().toLongLong(), rec.framesWritten());
   }
 
+  /// View > Timeline as a user drives it: "Keep older frames on disk" turns the spill on with the default budget,
+  /// "Disk budget..." asks for it in a dialog typed into key by key (a value below the range is refused, the last
+  /// one kept), unchecking turns it off, and the next window starts with what was chosen.
+  void theTimelineMenuSetsTheSpillAndRemembersIt() {
+    constexpr std::size_t MB = std::size_t(1) << 20;
+    QSettings().remove("timeline");
+    // Types into the dialog the next trigger opens and presses Return: `afterReturn` is what the box shows then
+    // ("" once the dialog closed). A dialog still open then gets a second Return (the value the box corrected
+    // to); one open after that is closed and fails the test, so that a wrong step never leaves it waiting.
+    QString afterReturn;
+    bool dialogClosed = false;
+    const auto typeIntoBudgetDialog = [&](const QString& keys) {
+      dialogClosed = false;
+      afterReturn = "(no dialog)";
+      QTimer::singleShot(0, [keys, &dialogClosed, &afterReturn] {
+        QInputDialog* d = nullptr;
+        for (int i = 0; i < 100 && !d; ++i, QTest::qWait(50))
+          d = qobject_cast<QInputDialog*>(QApplication::activeModalWidget());
+        if (!d) return;
+        auto* box = d->findChild<QSpinBox*>();
+        if (box && d->intMinimum() == 64) {  // MB: the range the dialog allows
+          box->setFocus();
+          box->selectAll();
+          QTest::keyClick(box, Qt::Key_Backspace);
+          QTest::keyClicks(box, keys);
+          QTest::keyClick(box, Qt::Key_Return);
+          QTest::qWait(50);
+          afterReturn = d->isVisible() ? box->text() : QString();
+          if (d->isVisible()) QTest::keyClick(box, Qt::Key_Return);
+          QTest::qWait(50);
+        }
+        dialogClosed = !d->isVisible();
+        if (!dialogClosed) d->reject();
+      });
+    };
+    {
+      AppOptions o = test::pausedPreset("smoke");
+      MainWindow w(o);
+      w.show();
+      QVERIFY(QTest::qWaitForWindowExposed(&w));
+      SimController* c = w.controller();
+      QAction* spill = w.actionTable()->action("timelineSpill");
+      QAction* budget = w.actionTable()->action("timelineSpillBudget");
+      QVERIFY(spill && budget);
+      QVERIFY(w.actionTable()->menu("&View/Tim&eline")->actions().contains(spill));
+      QVERIFY(!spill->isChecked());
+      QCOMPARE(c->timeline().spillCap(), std::size_t(0));
+
+      spill->trigger();
+      QVERIFY(spill->isChecked());
+      QCOMPARE(c->timeline().spillCap(), 2048 * MB);
+      QCOMPARE(QSettings().value("timeline/spill").toBool(), true);
+
+      typeIntoBudgetDialog("512");
+      budget->trigger();
+      QVERIFY2(dialogClosed, "Return did not close the budget dialog");
+      QCOMPARE(afterReturn, QString());  // a valid value: one Return closes it
+      QCOMPARE(c->timeline().spillCap(), 512 * MB);
+      QCOMPARE(QSettings().value("timeline/spillMB").toInt(), 512);
+
+      typeIntoBudgetDialog("10");  // below 64 MB: Return puts the last value back, the dialog stays open
+      budget->trigger();
+      QCOMPARE(afterReturn, QString("512"));
+      QVERIFY2(dialogClosed, "a second Return did not close the budget dialog");
+      QCOMPARE(c->timeline().spillCap(), 512 * MB);
+      QCOMPARE(QSettings().value("timeline/spillMB").toInt(), 512);
+
+      spill->trigger();
+      QVERIFY(!spill->isChecked());
+      QCOMPARE(c->timeline().spillCap(), std::size_t(0));
+      QCOMPARE(QSettings().value("timeline/spill").toBool(), false);
+      spill->trigger();  // on again: the next window starts with it
+    }
+    AppOptions o = test::pausedPreset("smoke");
+    MainWindow w(o);
+    QVERIFY(w.actionTable()->action("timelineSpill")->isChecked());
+    QCOMPARE(w.controller()->timeline().spillCap(), 512 * MB);
+    QSettings().remove("timeline");
+  }
+
   /// docs/gui-screenshots: timeline, inspector, lessons, presentation mode (run under a 1280x720 screen).
   void screenshots() {
     if (qEnvironmentVariable("CHUTE_SCREENSHOT_DIR").isEmpty()) QSKIP("CHUTE_SCREENSHOT_DIR not set");
-    AppOptions o;
-    o.preset = "demo";
-    o.paused = true;
+    AppOptions o = test::pausedPreset("demo");
     MainWindow w(o);
     w.resize(1280, 720);
     w.show();

@@ -6,6 +6,10 @@
 #include <QComboBox>
 #include <QFile>
 #include <QImage>
+#include <QMap>
+#include <QMenu>
+#include <QMenuBar>
+#include <QRegularExpression>
 #include <QSlider>
 #include <QTemporaryDir>
 #include <QTest>
@@ -20,6 +24,7 @@
 #include "sim_controller.hpp"
 #include "step_profile_panel.hpp"
 #include "viewport_widget.hpp"
+#include "window_fixture.hpp"
 
 using namespace ui;
 
@@ -182,7 +187,7 @@ private slots:
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     QAction* toggle = nullptr;
     for (QAction* a : w.findChildren<QAction*>())
-      if (a->text() == "Step &profile") toggle = a;
+      if (a->text() == "Step p&rofile") toggle = a;
     QVERIFY(toggle);
     toggle->trigger();  // View > Step profile
     auto* panel = w.findChild<StepProfilePanel*>();
@@ -203,9 +208,7 @@ private slots:
   // filter sees the wheel event; so no field of the window may keep that policy, whenever it was polished
   // (found under Xvfb: the wheel over the Controls panel changed N steps and the speed).
   void noFieldTakesFocusFromTheWheel() {
-    AppOptions o;
-    o.preset = "smoke";
-    o.paused = true;
+    AppOptions o = test::pausedPreset("smoke");
     MainWindow w(o);
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
@@ -219,11 +222,37 @@ private slots:
     QVERIFY(fields >= 5);
   }
 
+  // Keyboard users open a menu with Alt+letter and pick an item by its underlined letter: within one menu (the
+  // menu bar included) two items with the same letter only cycle the highlight and neither runs (found under
+  // Xvfb: View had &Tilted, &Theme and &Timeline, so Alt+V, T never reached the theme).
+  void everyMenuHasDistinctMnemonics() {
+    AppOptions o = test::pausedPreset("smoke");
+    MainWindow w(o);
+    int menus = 0;
+    QStringList clashes;
+    const auto check = [&](const QList<QAction*>& items, const QString& where, const auto& self) -> void {
+      ++menus;
+      QMap<QChar, QString> seen;
+      for (QAction* a : items) {
+        if (a->isSeparator() || !a->isVisible()) continue;
+        const QString t = a->text();
+        const qsizetype amp = t.indexOf(QRegularExpression("&[^&]"));
+        if (amp >= 0) {
+          const QChar c = t.at(amp + 1).toLower();
+          if (seen.contains(c)) clashes << where + ": '" + seen.value(c) + "' and '" + t + "' share &" + c;
+          seen.insert(c, t);
+        }
+        if (QMenu* m = a->menu()) self(m->actions(), where + " > " + QString(t).remove('&'), self);
+      }
+    };
+    check(w.menuBar()->actions(), "menu bar", check);
+    QVERIFY2(clashes.isEmpty(), qPrintable(clashes.join("\n")));
+    QVERIFY(menus >= 8);
+  }
+
   // The view uploads instances only when something changed, and the level of detail follows the zoom.
   void uploadsOnlyOnChangeAndLevelOfDetail() {
-    AppOptions o;
-    o.preset = "smoke";
-    o.paused = true;
+    AppOptions o = test::pausedPreset("smoke");
     MainWindow w(o);
     w.resize(1200, 800);
     w.show();
