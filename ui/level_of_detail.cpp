@@ -311,8 +311,9 @@ std::size_t rasterize(const DotTarget& tg, const Disks src) {
 /// the caller once the layers below are drawn), the larger ones that reach into the image listed in `squares`
 /// (blended by the caller, in this order, likewise), and the ghost copies the view can see listed in `ghosts`
 /// (cullGhostsToView's tests, the same list in the same order). Returns the disks listed or summed.
-std::size_t framePass(const DotTarget& tg, const gran::Frame& f, const DiskColours& colours, bool line,
-                      const DotsScene& scene, std::vector<std::uint32_t>& squares, std::vector<GhostDot>& ghosts) {
+template <bool kWrap, class ColourOf>
+std::size_t framePassT(const DotTarget& tg, const gran::Frame& f, const ColourOf colourOf, const DotsScene& scene,
+                       std::vector<std::uint32_t>& squares, std::vector<GhostDot>& ghosts) {
   squares.clear();
   ghosts.clear();
   const int w = tg.w, h = tg.h;
@@ -324,7 +325,7 @@ std::size_t framePass(const DotTarget& tg, const gran::Frame& f, const DiskColou
   // Ghosts: the copy shifted by +L can reach into the view only if x - r <= v1x - L, the one shifted by -L only
   // if x + r >= v0x + L (cull()'s x tests solved for x). Tested first in float with a margin far above float
   // rounding, then decided by cull()'s own tests in the same arithmetic, so the list is cullGhostsToView's.
-  const bool wrap = scene.ghosts && f.length > 0;
+  constexpr bool wrap = kWrap;
   const float L = float(f.length);
   const double v0x = scene.v0x, v1x = scene.v1x, v0z = scene.v0z, v1z = scene.v1z;
   const double slack = 1e-4 * (std::abs(v0x) + std::abs(v1x) + double(L)) + 1e-30;
@@ -338,7 +339,7 @@ std::size_t framePass(const DotTarget& tg, const gran::Frame& f, const DiskColou
   std::size_t drawn = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const float x = fx[i], z = fz[i], r = fr[i];
-    if (wrap && (x - r <= hiLimit || x + r >= loLimit)) {  // near a seam
+    if (kWrap && (x - r <= hiLimit || x + r >= loLimit)) {  // near a seam
       if (!(z + r < v0z || z - r > v1z)) {
         for (const float off : {-L, L}) {
           const double xs = double(x) + off;
@@ -350,7 +351,7 @@ std::size_t framePass(const DotTarget& tg, const gran::Frame& f, const DiskColou
     const float px = ox + (kc * dx - ks * dz), pz = oz - (ks * dx + kc * dz);
     if (const float rp = r * kr; subPixel(rp)) {
       if (!subPixelInImage(px, pz, w, h)) continue;
-      sub.set(line ? colours.line(i) : colours.fill(i), op);
+      sub.set(colourOf(i), op);
       ++drawn;
       run.add(int(px), int(pz), sub.weight(rp), sub.r, sub.g, sub.b);
       continue;
@@ -365,11 +366,34 @@ std::size_t framePass(const DotTarget& tg, const gran::Frame& f, const DiskColou
   return drawn;
 }
 
+/// framePassT for the style: with or without ghosts, and the plain mode's outline colour (one of two, by
+/// cluster membership) without the general colour switch, so the loop keeps its values in registers.
+std::size_t framePass(const DotTarget& tg, const gran::Frame& f, const ViewStyle& s, const DiskColours& colours,
+                      bool line, const DotsScene& scene, std::vector<std::uint32_t>& squares,
+                      std::vector<GhostDot>& ghosts) {
+  const bool wrap = scene.ghosts && f.length > 0;
+  if (s.mode == ColorMode::Plain && line) {
+    const std::uint32_t* const cl = reinterpret_cast<const std::uint32_t*>(f.clusterId.data());
+    const std::size_t nc = s.boldClusters ? f.clusterId.size() : 0;  // no member is bold with bold clusters off
+    const std::uint32_t boldLine = s.dark ? DiskColours::kLightInk : DiskColours::kDarkInk;
+    const std::uint32_t thinLine = s.dark ? DiskColours::kDarkThinLine : DiskColours::kThinLine;
+    // A member has clusterId >= 0: its sign bit is clear.
+    const auto plain = [cl, nc, boldLine, thinLine](std::size_t i) {
+      return i < nc && (cl[i] >> 31) == 0 ? boldLine : thinLine;
+    };
+    return wrap ? framePassT<true>(tg, f, plain, scene, squares, ghosts)
+                : framePassT<false>(tg, f, plain, scene, squares, ghosts);
+  }
+  const auto general = [colours, line](std::size_t i) { return line ? colours.line(i) : colours.fill(i); };
+  return wrap ? framePassT<true>(tg, f, general, scene, squares, ghosts)
+              : framePassT<false>(tg, f, general, scene, squares, ghosts);
+}
+
 }  // namespace
 
 std::size_t rasterizeDots(QImage& img, const std::vector<DiskInstance>& disks, const ViewTransform& t, double dpr,
                           float opacity, float offsetX, DotColour colour) {
-  DotTarget tg;
+  DotTarget tg{};
   if (!makeTarget(img, t, dpr, opacity, offsetX, tg)) return 0;
   return rasterize(tg, InstanceDots{disks.data(), disks.size(), colour == DotColour::Line});
 }
@@ -380,14 +404,14 @@ std::size_t drawFrameDots(QImage& img, const gran::Frame& f, const std::vector<D
   if (img.isNull() || img.format() != QImage::Format_RGBA8888_Premultiplied) return 0;
   const QColor& bg = scene.background;
   img.fill(QColor(bg.red(), bg.green(), bg.blue()));
-  DotTarget tg;
+  DotTarget tg{};
   makeTarget(img, t, dpr, 1.f, 0.f, tg);
   // Plain mode: a sub-pixel disk drawn in full is all outline (the ring is at least a pixel wide).
   const DotColour dc = s.mode == ColorMode::Plain ? DotColour::Line : DotColour::Fill;
   const bool line = dc == DotColour::Line;
   const DiskColours colours(f, s, scales);
   // The one pass over the frame's disks; what it finds is drawn in the multi-layer order below.
-  std::size_t drawn = framePass(tg, f, colours, line, scene, scratch.squares, scratch.ghosts);
+  std::size_t drawn = framePass(tg, f, s, colours, line, scene, scratch.squares, scratch.ghosts);
   for (const float off : scene.bedOffsets)
     if (off != 0.f) drawn += rasterizeDots(img, bed, t, dpr, scene.ghostAlpha, off, dc);
   DotTarget ghostTarget = tg;
