@@ -171,9 +171,10 @@ TEST(SweepRun, ResumesAfterKillWithoutLostOrDuplicatedRows) {
 // uninterrupted sweep.
 TEST(SweepRun, CliStopsCleanlyOnSigintAndSigterm) {
   const std::string d = dir("sigint");
-  // Longer runs than kSpec's, so a signal finds runs still to start (kSpec's 8 runs end within ms of the first).
+  // Longer runs than kSpec's, so a signal finds runs still to start (kSpec's 8 runs end within ms of the first;
+  // with 20,000 steps a loaded machine once let all 12 finish between two polls: 0.8 s for the whole test).
   std::string spec = kSpec;
-  spec.replace(spec.find("6000"), 4, "20000");
+  spec.replace(spec.find("6000"), 4, "80000");
   spec.replace(spec.find("[1, 2]"), 6, "[1, 2, 3]");
   constexpr std::int64_t kRuns = 12;
   writeFile(d + "/spec.json", spec);

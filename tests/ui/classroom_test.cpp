@@ -112,8 +112,11 @@ private slots:
     // later frame may already lie past the old end at 4000 on a fast engine.
     QCOMPARE(restored.at(0).at(1).value<qint64>(), static_cast<qint64>(kept->step));
     QTRY_VERIFY_WITH_TIMEOUT(bar->isLive() && !w.viewport()->pinned(), 10000);
-    QTRY_VERIFY_WITH_TIMEOUT(w.viewport()->shownFrame()->step >= kept->step, 20000);
-    QCOMPARE(w.viewport()->shownFrame()->angle, gran::preset("smoke").angle);
+    // A frame of the new branch: the old branch's last frames (25 deg, steps up to 4000) also lie past the kept
+    // step and may still be on screen for a moment, so the step alone does not tell them apart.
+    QTRY_VERIFY_WITH_TIMEOUT(w.viewport()->shownFrame()->step >= kept->step &&
+                                 w.viewport()->shownFrame()->angle == gran::preset("smoke").angle,
+                             20000);
     QTRY_VERIFY_WITH_TIMEOUT(w.charts()->markerCount() == 0, 5000);  // the change lay in the dropped future
     c->pause();
   }
