@@ -25,21 +25,14 @@
 
 using namespace ui;
 
+using test::button;
+
 namespace {
 
 template <class W>
 W* named(QWidget& root, const QString& name) {
   for (W* w : root.findChildren<W*>())
     if (w->accessibleName() == name) return w;
-  return nullptr;
-}
-
-QPushButton* button(QWidget& root, const QString& text) {
-  for (QPushButton* b : root.findChildren<QPushButton*>()) {
-    QString t = b->text();  // "&&" is a literal "&", a single "&" marks the mnemonic
-    t.replace("&&", QChar(1)).remove('&').replace(QChar(1), "&");
-    if (t == text) return b;
-  }
   return nullptr;
 }
 

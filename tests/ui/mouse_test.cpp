@@ -25,6 +25,8 @@
 
 using namespace ui;
 
+using test::button;
+
 namespace {
 
 /// A point of the view (GL window pixels) with no mobile disk under it.
@@ -56,15 +58,6 @@ gran::FixedDisk lastFixed(SimController* c) {
 
 bool sameDisk(const gran::FixedDisk& a, const gran::FixedDisk& b) {
   return a.x == b.x && a.z == b.z && a.radius == b.radius;
-}
-
-QPushButton* button(QWidget& root, const QString& text) {
-  for (QPushButton* b : root.findChildren<QPushButton*>()) {
-    QString t = b->text();  // "&&" is a literal "&", a single "&" marks the mnemonic
-    t.replace("&&", QChar(1)).remove('&').replace(QChar(1), "&");
-    if (t == text) return b;
-  }
-  return nullptr;
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <QCoreApplication>
+#include <QPushButton>
 #include <QSize>
 #include <QTest>
 
@@ -41,6 +42,17 @@ inline void openWindow(std::unique_ptr<MainWindow>& w, const AppOptions& o, QSiz
   w->activateWindow();
   QVERIFY(QTest::qWaitForWindowActive(w.get()));  // window shortcuts (Ctrl+R, Space) need the active window
   QTRY_VERIFY_WITH_TIMEOUT(w->viewport()->shownFrame() && w->controller()->side(), 20000);
+}
+
+/// The push button under `root` whose text, without its mnemonic mark, is `text` ("&&" is a literal "&", a single
+/// "&" marks the mnemonic).
+inline QPushButton* button(QWidget& root, const QString& text) {
+  for (QPushButton* b : root.findChildren<QPushButton*>()) {
+    QString t = b->text();
+    t.replace("&&", QChar(1)).remove('&').replace(QChar(1), "&");
+    if (t == text) return b;
+  }
+  return nullptr;
 }
 
 }  // namespace ui::test
