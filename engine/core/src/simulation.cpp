@@ -3,6 +3,7 @@
 #include "gran/core/simulation.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -397,10 +398,11 @@ void Simulation::Impl::resolveOverlaps(double allowed) {
     // Lifted over one disk, a disk may land in another: repeat until it overlaps none. Each pass puts it exactly
     // on top of a different candidate, strictly higher, so there are at most as many passes as candidates
     // (four passes, as before, left disks stacked into one another over a large obstacle).
+    // The columns a placed disk that touches this one may lie in: its own and, from three columns, both beside.
+    const int nearCount = cols < 3 ? 1 : 3;
+    const std::array<int, 3> near{cx, (cx + cols - 1) % cols, (cx + 1) % cols};
     std::size_t candidates = fixedColumn[static_cast<std::size_t>(cx)].size() + 1;
-    for (int d = -1; d <= 1; ++d)
-      if (cols >= 3 || d == 0)
-        candidates += column[static_cast<std::size_t>(cols < 3 ? cx : (cx + d + cols) % cols)].size();
+    for (int q = 0; q < nearCount; ++q) candidates += column[static_cast<std::size_t>(near[q])].size();
     for (std::size_t pass = 0; pass < candidates; ++pass) {
       double need = zi;
       auto push = [&](double xj, double zj, double rj) {
@@ -412,11 +414,9 @@ void Simulation::Impl::resolveOverlaps(double allowed) {
         need = std::max(need, zj + std::sqrt(D * D - dx * dx));
       };
       for (const int k : fixedColumn[static_cast<std::size_t>(cx)]) push(s.fixX[k], s.fixZ[k], s.fixR[k]);
-      for (int d = -1; d <= 1; ++d) {
-        const int cc = cols < 3 ? cx : (cx + d + cols) % cols;
-        if (cols < 3 && d != 0) continue;
+      for (int q = 0; q < nearCount; ++q) {
         // Only the placed disks within reach in z: the exact test rejects every other one.
-        const auto& col = column[static_cast<std::size_t>(cc)];
+        const auto& col = column[static_cast<std::size_t>(near[q])];
         auto j =
             std::lower_bound(col.begin(), col.end(), zi - reachZ(ri), [&](int a, double z) { return s.Z[0][a] < z; });
         for (; j != col.end() && s.Z[0][*j] <= zi + reachZ(ri); ++j) push(s.X[0][*j], s.Z[0][*j], c.radius[*j]);
