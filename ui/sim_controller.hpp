@@ -119,10 +119,8 @@ public:
 
   // --- state (any thread) ---
   std::shared_ptr<const gran::Frame> latestFrame() const { return m_mailbox.latest(); }
-  /// latestFrame() for the display: marks the frame as taken, which lets the sim thread build the next
-  /// one (frames are built only as fast as they are shown; frame_pacing.hpp).
-  std::shared_ptr<const gran::Frame> takeFrame() { return m_mailbox.take(); }
-  /// For a display that draws after it looks (the live view): the frame with this serial is on screen now.
+  /// The display has drawn the frame with this serial: the sim thread may build the next one (frames are built
+  /// only as fast as they are shown; frame_pacing.hpp).
   void frameShown(std::uint64_t serial) { m_mailbox.markShown(serial); }
   SimStats stats() const {
     return {m_stepsDone.load(), 1e-9 * double(m_stepNs.load()), 1e-9 * double(m_stepCpuNs.load()),

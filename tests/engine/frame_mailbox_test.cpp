@@ -51,7 +51,7 @@ TEST(FrameMailbox, FillFrameCopiesTheState) {
   EXPECT_DOUBLE_EQ(f.energies.translational, sim.energies().translational);
 }
 
-TEST(FrameMailbox, TakeMarksTheFrameAsShown) {
+TEST(FrameMailbox, MarkShownMarksTheFrameAsShown) {
   gran::FrameMailbox box;
   EXPECT_TRUE(box.consumed());  // nothing published yet: the producer may publish
   auto f = std::make_shared<gran::Frame>();
@@ -60,7 +60,8 @@ TEST(FrameMailbox, TakeMarksTheFrameAsShown) {
   EXPECT_FALSE(box.consumed());
   EXPECT_EQ(box.latest()->serial, 1u);
   EXPECT_FALSE(box.consumed());  // latest() (status bar, charts) does not count as shown
-  EXPECT_EQ(box.take()->serial, 1u);
+  box.markShown(box.latest()->serial);
+  EXPECT_EQ(box.latest()->serial, 1u);
   EXPECT_TRUE(box.consumed());
   auto g = std::make_shared<gran::Frame>();
   g->serial = 2;

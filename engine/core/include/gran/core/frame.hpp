@@ -47,43 +47,36 @@ void fillFrame(const Simulation& sim, Frame& f, const Frame* reuse = nullptr);
 
 /// Single-slot, latest-wins exchange. publish() from the producer, latest() from any thread.
 /// The lock is held only to swap a shared_ptr: never while stepping or drawing.
-/// The display calls take() instead of latest(): it marks the frame as shown, so the producer can wait for
-/// that before it spends time on the next one (consumed()) instead of building frames nobody draws. A display
-/// that draws later than it looks (the live view: a GL update request after the poll) reads latest() and calls
-/// markShown() once the frame is on screen: marked at the look, a frame published before the draw replaced the
+/// The display reads latest() and calls markShown() once the frame is on screen, so the producer can wait for
+/// that before it spends time on the next one (consumed()) instead of building frames nobody draws. Marked when
+/// the view looked (before its GL update request was served), a frame published before the draw replaced the
 /// one waiting to be drawn (6% of the frames at N = 400 under Xvfb, BENCHMARKS.md).
 class FrameMailbox {
 public:
   void publish(std::shared_ptr<const Frame> f) {
     std::lock_guard<std::mutex> lock(m_mutex);
     m_frame = std::move(f);
-    m_taken = false;
+    m_shown = false;
   }
   std::shared_ptr<const Frame> latest() const {
     std::lock_guard<std::mutex> lock(m_mutex);
     return m_frame;
   }
-  /// latest(), and marks it as taken by the display.
-  std::shared_ptr<const Frame> take() {
-    std::lock_guard<std::mutex> lock(m_mutex);
-    m_taken = true;
-    return m_frame;
-  }
   /// The display has drawn the frame with this serial; a frame published since then is still waiting.
   void markShown(std::uint64_t serial) {
     std::lock_guard<std::mutex> lock(m_mutex);
-    if (m_frame && m_frame->serial == serial) m_taken = true;
+    if (m_frame && m_frame->serial == serial) m_shown = true;
   }
-  /// True once the display has taken the newest frame (or when there is none yet).
+  /// True once the display has shown the newest frame (or when there is none yet).
   bool consumed() const {
     std::lock_guard<std::mutex> lock(m_mutex);
-    return m_taken || !m_frame;
+    return m_shown || !m_frame;
   }
 
 private:
   mutable std::mutex m_mutex;
   std::shared_ptr<const Frame> m_frame;
-  bool m_taken = false;
+  bool m_shown = false;
 };
 
 }  // namespace gran
